@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(bodymodel VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(BODYMODEL_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(BODYMODEL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(BODYMODEL_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+# Dependencies: all from Debian 12 packages (scripts/debian-packages.txt).
+# CGAL puts its own FindOpenMesh/FindEigen3 on the module path; ask for CONFIG packages.
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(OpenCASCADE CONFIG REQUIRED)
+find_package(CGAL CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(assimp CONFIG REQUIRED)
+find_package(OpenCV CONFIG REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+
+# Warnings on for our own code only; third-party headers are included as SYSTEM.
+add_library(bodymodel_warnings INTERFACE)
+target_compile_options(bodymodel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+  -Wno-deprecated-declarations
+  -Wno-restrict)  # GCC 12 false positives inside std::string (GCC PR 105329)
+
+add_subdirectory(modeler)
+add_subdirectory(importers)
+add_subdirectory(exporters)
+add_subdirectory(modeler/app)
+
+if(BODYMODEL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BODYMODEL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+# Google Benchmark programs: speed and memory targets live here, not in unit tests.
+find_package(benchmark CONFIG REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(stem ${src} NAME_WE)
+  add_executable(${stem} ${src})
+  target_link_libraries(${stem} PRIVATE bodymodel::importers bodymodel::exporters bodymodel::modeler
+    benchmark::benchmark TKXSBase TKSTEP TKIGES TKSTEPBase TKMesh assimp::assimp OpenMeshCore CGAL::CGAL)
+  target_compile_definitions(${stem} PRIVATE BODYMODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,34 @@
+# GoogleTest suites: one executable per layer; test files mirror the source paths.
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# Where tests find shipped fixtures, the samples and (when present) ../shared/realdata.
+set(BODYMODEL_TEST_DEFINES
+  BODYMODEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  BODYMODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BODYMODEL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  BODYMODEL_BINARY_PATH="$<TARGET_FILE:bodymodel>")
+
+function(bodymodel_add_suite name dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} bodymodel_warnings GTest::gtest GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE ${BODYMODEL_TEST_DEFINES})
+  add_dependencies(${name} bodymodel)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+bodymodel_add_suite(test_modeler modeler bodymodel::modeler
+  TKernel CGAL::CGAL)
+bodymodel_add_suite(test_importers importers bodymodel::importers
+  TKXSBase TKSTEP TKIGES TKSTEPBase TKXDESTEP TKXDEIGES)
+bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::importers
+  TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json
+  opencv_core opencv_imgcodecs opencv_imgproc)
+bodymodel_add_suite(test_app app bodymodel::importers bodymodel::exporters nlohmann_json::nlohmann_json)
+
+add_subdirectory(fuzz)
