@@ -1,21 +1,24 @@
-// The `bodymodel` command-line program: parses the command line and hands each
-// subcommand to its run function. Errors become "error: FILE:LINE: ..." and exit 2 (1 for
-// internal errors).
+// The `bodymodel` command-line program. Errors become "error: FILE:LINE: what is wrong"
+// on stderr with exit status 2 (bad input or usage) or 1 (internal).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
 #include "bodymodel/error.hpp"
+#include "commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"bodymodel: digitizer sessions of animal casts to body models"};
   app.require_subcommand(1);
+  bodymodel::app::addCheckCommand(app);
+  bodymodel::app::addSimulateCommand(app);
+  bodymodel::app::addBuildCommand(app);
+  bodymodel::app::addInspectCommand(app);
   try {
-    app.parse(argc, argv);
+    app.parse(argc, argv);  // subcommand callbacks run inside parse()
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  try {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : 2;
   } catch (const bodymodel::Error& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return e.kind() == bodymodel::ErrorKind::Internal ? 1 : 2;
