@@ -50,9 +50,14 @@ std::unique_ptr<aiScene> toAssimpScene(const Mesh& mesh, const MeshWriteOptions&
     face.mIndices = new unsigned[3]{triangles[f][0], triangles[f][1], triangles[f][2]};
   }
 
+  // The mesh hangs from a child of the root: assimp's 3MF exporter only writes the
+  // meshes of the root's children.
   scene->mRootNode = new aiNode(name);
-  scene->mRootNode->mNumMeshes = 1;
-  scene->mRootNode->mMeshes = new unsigned[1]{0};
+  auto* body = new aiNode(name);
+  body->mParent = scene->mRootNode;
+  body->mNumMeshes = 1;
+  body->mMeshes = new unsigned[1]{0};
+  scene->mRootNode->addChildren(1, &body);
   return scene;
 }
 

@@ -21,10 +21,17 @@ struct DoubleTraits : OpenMesh::DefaultTraits {
 };
 using OpenMeshPoly = OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits>;
 
-// Significant digits of ASCII coordinates: 1e-7 mm resolution on a 1 m body.
+// Significant digits of ASCII coordinates. OpenMesh's OBJ and OFF writers pass points
+// through float32 (about 1e-5 mm on a 200 mm body, far below the 4.2 µm print layer);
+// binary PLY keeps the doubles.
 constexpr std::streamsize kAsciiDigits = 10;
 
 OpenMeshPoly toOpenMesh(const Mesh& mesh) {
+  static const bool quietLog = [] {  // OpenMesh logs "[OBJWriter] : write file" on every write
+    omlog().disable();
+    return true;
+  }();
+  (void)quietLog;
   detail::checkMeshIndices(mesh);
   OpenMeshPoly om;
   om.reserve(mesh.vertices.size(), mesh.faces.size() * 4, mesh.faces.size());

@@ -1,5 +1,6 @@
 // STL writers (binary and ASCII), written by hand: STL is simple, and this keeps the
 // 80-byte header, the quad split and the facet normals under our control.
+#include <Eigen/Geometry>  // cross products
 #include <fmt/format.h>
 
 #include <algorithm>

@@ -98,7 +98,7 @@ TEST_F(MeshWriters, ObjKeepsQuadsOrderAndNamesTheSpecimen) {
 
   const Mesh sphere = testSphere();
   writeObj(sphere, dir_ / "sphere.obj");
-  expectSameAsOpenMeshReads(sphere, dir_ / "sphere.obj", 1e-8);
+  expectSameAsOpenMeshReads(sphere, dir_ / "sphere.obj", 1e-5);  // float32 coordinates
 }
 
 TEST_F(MeshWriters, PlyBinaryLittleEndianByDefaultAndAsciiOnRequest) {
@@ -125,7 +125,7 @@ TEST_F(MeshWriters, OffKeepsQuadsAndOrder) {
   EXPECT_EQ(out.str().rfind("OFF\n8 6 0\n", 0), 0u) << out.str();
   const Mesh sphere = testSphere();
   writeOff(sphere, dir_ / "sphere.off");
-  expectSameAsOpenMeshReads(sphere, dir_ / "sphere.off", 1e-8);
+  expectSameAsOpenMeshReads(sphere, dir_ / "sphere.off", 1e-5);
 }
 
 TEST_F(MeshWriters, BinaryStlLayoutHeaderAndNormals) {
@@ -254,9 +254,13 @@ TEST_F(MeshWriters, GlbStreamAndFileAgreeAndReimport) {
 TEST_F(MeshWriters, EveryFormatGivesTheSameBytesTwice) {
   const Mesh sphere = testSphere();
   for (const char* ext : {".obj", ".ply", ".off", ".stl", ".3mf", ".gltf", ".glb"}) {
-    writeMesh(sphere, dir_ / (std::string("one") + ext), named("same"));
-    writeMesh(sphere, dir_ / (std::string("two") + ext), named("same"));
-    EXPECT_TRUE(readBytes(dir_ / (std::string("one") + ext)) == readBytes(dir_ / (std::string("two") + ext))) << ext;
+    // Same file name in two folders: a .gltf names its .bin after itself.
+    const std::string name = std::string("fish") + ext;
+    fs::create_directories(dir_ / "one");
+    fs::create_directories(dir_ / "two");
+    writeMesh(sphere, dir_ / "one" / name, named("same"));
+    writeMesh(sphere, dir_ / "two" / name, named("same"));
+    EXPECT_TRUE(readBytes(dir_ / "one" / name) == readBytes(dir_ / "two" / name)) << ext;
   }
 }
 
