@@ -1,0 +1,266 @@
+// Mesh validation. Edge statistics, fans and degenerate faces are counted on the faces as
+// stored; parts, closedness, volume, area and self-intersections come from CGAL's polygon
+// soup chain on a triangulated copy: orient_polygon_soup → polygon_soup_to_polygon_mesh →
+// (closed) orient_to_bound_a_volume → volume / area / self_intersections.
+#include "bodymodel/mesh_validation.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "bodymodel/error.hpp"
+
+namespace bodymodel {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CgalPoint = Kernel::Point_3;
+using SurfaceMesh = CGAL::Surface_mesh<CgalPoint>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+int cornerCount(const Mesh::Face& f) { return Mesh::isTriangle(f) ? 3 : 4; }
+
+void checkIndices(const Mesh& mesh) {
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    for (int k = 0; k < cornerCount(mesh.faces[f]); ++k)
+      if (mesh.faces[f][k] >= mesh.vertices.size())
+        throwGeometryError("mesh face " + std::to_string(f) + " refers to vertex " + std::to_string(mesh.faces[f][k]) +
+                           ", but the mesh has " + std::to_string(mesh.vertices.size()) + " vertices");
+}
+
+// --- Edge statistics on the faces as stored -------------------------------------------
+
+struct EdgeUse {
+  std::uint32_t faces = 0;
+  std::uint32_t forward = 0;   // run from the lower to the higher vertex index
+  std::uint32_t backward = 0;  // run from the higher to the lower
+};
+
+std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+void countEdges(const Mesh& mesh, MeshValidation& out) {
+  std::unordered_map<std::uint64_t, EdgeUse> uses;
+  uses.reserve(mesh.faces.size() * 3);
+  for (const Mesh::Face& f : mesh.faces) {
+    const int n = cornerCount(f);
+    for (int k = 0; k < n; ++k) {
+      const std::uint32_t a = f[k], b = f[(k + 1) % n];
+      if (a == b) continue;  // a collapsed corner: the face is degenerate, not an edge
+      EdgeUse& use = uses[edgeKey(a, b)];
+      ++use.faces;
+      ++(a < b ? use.forward : use.backward);
+    }
+  }
+  out.edges = uses.size();
+  bool consistent = true;
+  out.shortestEdge = uses.empty() ? 0.0 : std::numeric_limits<double>::infinity();
+  for (const auto& [key, use] : uses) {
+    if (use.faces == 1) ++out.boundaryEdges;
+    if (use.faces >= 3) ++out.nonManifoldEdges;
+    if (use.forward > 1 || use.backward > 1) consistent = false;
+    const double length =
+        (mesh.vertices[static_cast<std::uint32_t>(key >> 32)] - mesh.vertices[static_cast<std::uint32_t>(key)]).norm();
+    out.shortestEdge = std::min(out.shortestEdge, length);
+    out.longestEdge = std::max(out.longestEdge, length);
+  }
+  out.consistentlyOriented = consistent && !mesh.faces.empty();
+}
+
+// A vertex is manifold when its faces form one fan: faces joined through the edges at
+// the vertex make one group. Also counts unreferenced vertices.
+void countVertexFans(const Mesh& mesh, MeshValidation& out) {
+  struct Corner {
+    std::uint32_t prev, next;
+  };
+  std::vector<std::vector<Corner>> corners(mesh.vertices.size());
+  for (const Mesh::Face& f : mesh.faces) {
+    const int n = cornerCount(f);
+    for (int k = 0; k < n; ++k) corners[f[k]].push_back({f[(k + n - 1) % n], f[(k + 1) % n]});
+  }
+  std::vector<std::size_t> parent;
+  std::unordered_map<std::uint32_t, std::size_t> firstCornerAt;  // neighbour vertex → a corner touching it
+  for (const auto& around : corners) {
+    if (around.empty()) {
+      ++out.unreferencedVertices;
+      continue;
+    }
+    parent.resize(around.size());
+    std::iota(parent.begin(), parent.end(), std::size_t{0});
+    const auto find = [&](std::size_t i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    firstCornerAt.clear();
+    for (std::size_t c = 0; c < around.size(); ++c) {
+      for (std::uint32_t neighbour : {around[c].prev, around[c].next}) {
+        const auto [it, inserted] = firstCornerAt.try_emplace(neighbour, c);
+        if (!inserted) parent[find(c)] = find(it->second);
+      }
+    }
+    std::size_t fans = 0;
+    for (std::size_t c = 0; c < around.size(); ++c) fans += find(c) == c;
+    if (fans > 1) ++out.nonManifoldVertices;
+  }
+}
+
+// --- Geometry on the faces as stored --------------------------------------------------
+
+bool degenerateTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, double tol) {
+  const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+  if (longest <= tol) return true;
+  const double twiceArea = (b - a).cross(c - a).norm();
+  return twiceArea / longest <= tol;  // the height over the longest edge
+}
+
+bool degenerateFace(const Mesh& mesh, const Mesh::Face& f, double tol) {
+  const int n = cornerCount(f);
+  for (int k = 0; k < n; ++k)
+    if ((mesh.vertices[f[k]] - mesh.vertices[f[(k + 1) % n]]).norm() <= tol) return true;
+  const auto& v = mesh.vertices;
+  if (degenerateTriangle(v[f[0]], v[f[1]], v[f[2]], tol)) return true;
+  return n == 4 && degenerateTriangle(v[f[0]], v[f[2]], v[f[3]], tol);
+}
+
+// --- CGAL on the triangulated copy ----------------------------------------------------
+
+// The triangles of the soup keep the orientation of the faces as stored; triangles with a
+// repeated vertex index are left out (CGAL's soup functions reject them).
+struct TriangleSoup {
+  std::vector<CgalPoint> points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+};
+
+TriangleSoup triangulatedSoup(const Mesh& mesh) {
+  TriangleSoup soup;
+  soup.points.reserve(mesh.vertices.size());
+  for (const Eigen::Vector3d& p : mesh.vertices) soup.points.emplace_back(p.x(), p.y(), p.z());
+  const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    if (a != b && b != c && c != a) soup.triangles.push_back({a, b, c});
+  };
+  for (const Mesh::Face& f : mesh.faces) {
+    add(f[0], f[1], f[2]);
+    if (!Mesh::isTriangle(f)) add(f[0], f[2], f[3]);
+  }
+  return soup;
+}
+
+// True when the mesh's face has the same orientation as the soup triangle (same cyclic order
+// of positions), false when it is reversed.
+bool sameOrientation(const SurfaceMesh& sm, SurfaceMesh::Face_index f, const std::array<CgalPoint, 3>& triangle) {
+  std::array<CgalPoint, 3> corners;
+  std::size_t k = 0;
+  for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm))
+    if (k < 3) corners[k++] = sm.point(v);
+  for (std::size_t shift = 0; shift < 3; ++shift)
+    if (corners[shift] == triangle[0] && corners[(shift + 1) % 3] == triangle[1] && corners[(shift + 2) % 3] == triangle[2])
+      return true;
+  return false;
+}
+
+// The non-degenerate triangles intersect each other anywhere but in shared vertices/edges.
+// (Degenerate triangles are left out: CGAL would report each as intersecting itself, and
+// they are counted separately.)
+bool selfIntersects(const SurfaceMesh& sm) {
+  std::vector<SurfaceMesh::Face_index> faces;
+  for (auto f : sm.faces())
+    if (!PMP::is_degenerate_triangle_face(f, sm)) faces.push_back(f);
+  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
+  PMP::self_intersections(faces, sm, std::back_inserter(pairs), CGAL::parameters::maximum_number(1));
+  return !pairs.empty();
+}
+
+void analyseWithCgal(const Mesh& mesh, const MeshValidationOptions& options, MeshValidation& out) {
+  TriangleSoup soup = triangulatedSoup(mesh);
+  if (soup.triangles.empty()) return;
+  const std::vector<std::array<std::size_t, 3>> asStored = soup.triangles;
+  // Orient only when needed: orient_polygon_soup also duplicates the points of
+  // non-manifold vertices so that the soup becomes a valid polygon mesh.
+  if (!PMP::is_polygon_soup_a_polygon_mesh(soup.triangles)) PMP::orient_polygon_soup(soup.points, soup.triangles);
+  SurfaceMesh sm;
+  PMP::polygon_soup_to_polygon_mesh(soup.points, soup.triangles, sm);
+  if (sm.number_of_faces() != asStored.size())
+    throw Error(ErrorKind::Internal, "CGAL's polygon_soup_to_polygon_mesh changed the number of triangles");
+
+  auto component = sm.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:component", 0).first;
+  out.parts = PMP::connected_components(sm, component);
+  out.area = PMP::area(sm);
+  out.closed = out.manifold && out.boundaryEdges == 0 && CGAL::is_closed(sm);
+
+  if (out.closed) {
+    // Orient every part so that the mesh bounds a volume (outer shells outward, cavities
+    // inward); the input was oriented outward when no triangle had to be flipped.
+    PMP::orient_to_bound_a_volume(sm);
+    out.volume = std::abs(PMP::volume(sm));
+    bool allAgree = true;
+    std::size_t i = 0;
+    for (auto f : sm.faces()) {  // faces come in soup order
+      const auto& t = asStored[i++];
+      const std::array<CgalPoint, 3> stored{CgalPoint(mesh.vertices[t[0]].x(), mesh.vertices[t[0]].y(), mesh.vertices[t[0]].z()),
+                                            CgalPoint(mesh.vertices[t[1]].x(), mesh.vertices[t[1]].y(), mesh.vertices[t[1]].z()),
+                                            CgalPoint(mesh.vertices[t[2]].x(), mesh.vertices[t[2]].y(), mesh.vertices[t[2]].z())};
+      if (!sameOrientation(sm, f, stored)) {
+        allAgree = false;
+        break;
+      }
+    }
+    out.orientedOutward = out.consistentlyOriented && allAgree;
+  }
+
+  if (options.checkSelfIntersections) {
+    out.selfIntersectionsChecked = true;
+    out.selfIntersecting = selfIntersects(sm);
+  }
+}
+
+}  // namespace
+
+MeshValidation validateMesh(const Mesh& mesh, const MeshValidationOptions& options) {
+  checkIndices(mesh);
+  MeshValidation out;
+  out.vertices = mesh.vertices.size();
+  out.faces = mesh.faces.size();
+  for (const Mesh::Face& f : mesh.faces) ++(Mesh::isTriangle(f) ? out.triangleFaces : out.quadFaces);
+  out.triangles = out.triangleFaces + 2 * out.quadFaces;
+
+  countEdges(mesh, out);
+  countVertexFans(mesh, out);
+  out.manifold = out.nonManifoldEdges == 0 && out.nonManifoldVertices == 0 && !mesh.faces.empty();
+
+  bool anyVertex = false;
+  for (const Mesh::Face& f : mesh.faces) {
+    if (degenerateFace(mesh, f, options.degenerateToleranceMm)) ++out.degenerateFaces;
+    const auto& v = mesh.vertices;
+    out.signedVolume += v[f[0]].dot(v[f[1]].cross(v[f[2]])) / 6.0;
+    if (!Mesh::isTriangle(f)) out.signedVolume += v[f[0]].dot(v[f[2]].cross(v[f[3]])) / 6.0;
+    for (int k = 0; k < cornerCount(f); ++k) {
+      out.boxMin = anyVertex ? out.boxMin.cwiseMin(v[f[k]]) : v[f[k]];
+      out.boxMax = anyVertex ? out.boxMax.cwiseMax(v[f[k]]) : v[f[k]];
+      anyVertex = true;
+    }
+  }
+
+  analyseWithCgal(mesh, options, out);
+  return out;
+}
+
+}  // namespace bodymodel
