@@ -18,7 +18,9 @@ function(bodymodel_add_suite name dir)
   target_link_libraries(${name} PRIVATE ${ARGN} bodymodel_warnings GTest::gtest GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${BODYMODEL_TEST_DEFINES})
-  add_dependencies(${name} bodymodel)
+  if(name STREQUAL "test_app")
+    add_dependencies(${name} bodymodel)  # runs the program
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -1,12 +1,57 @@
-// `bodymodel check` (not written yet: the subcommand exists so the program links).
-#include "bodymodel/error.hpp"
+// `bodymodel check INPUT...`: reads and validates the inputs, prints what was found.
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "bodymodel/curve_model.hpp"
 #include "commands.hpp"
+#include "inputs.hpp"
 
 namespace bodymodel::app {
+namespace {
+
+void printCurve(const FairedCurve& c, bool section) {
+  const std::string dash = "-";
+  fmt::print("{:<16} {:<13} {:>6} {:>9.2f} {:>9.2f} {:>8.3f} {:>8.3f} {:>9} {:>9} {:>8}\n", c.name, toString(c.role),
+             c.points.size(), c.lengthMm, c.closureGapMm, c.fairRmsMm, c.fairMaxMm,
+             section ? fmt::format("{:.3f}", c.dorsal.gapMm) : dash, section ? fmt::format("{:.3f}", c.ventral.gapMm) : dash,
+             section ? fmt::format("{:.1f}", c.stationMm) : dash);
+}
+
+void runCheck(const InputArguments& args) {
+  const Recipe recipe = resolveRecipe(args);
+  const DigitizedSession session = readSession(recipe);
+  const CurveSet set = buildCurveSet(session, curveModelOptions(recipe));
+  std::size_t points = 0;
+  for (const auto& c : session.curves) points += c.points.size();
+  if (!recipe.specimen.empty()) fmt::print("specimen: {}\n", recipe.specimen);
+  fmt::print("read {} curves, {} points from {} file(s) in {}; body length {:.1f} mm\n\n", session.curves.size(), points,
+             recipe.inputs.size(), recipe.units, set.bodyLengthMm);
+  fmt::print("{:<16} {:<13} {:>6} {:>9} {:>9} {:>8} {:>8} {:>9} {:>9} {:>8}\n", "curve", "role", "points", "length", "closure",
+             "fair rms", "fair max", "dorsal", "ventral", "station");
+  fmt::print("{:<16} {:<13} {:>6} {:>9} {:>9} {:>8} {:>8} {:>9} {:>9} {:>8}\n", "", "", "", "mm", "gap mm", "mm", "mm",
+             "gap mm", "gap mm", "x mm");
+  printCurve(set.dorsalRail, false);
+  printCurve(set.ventralRail, false);
+  for (const auto& s : set.sections) printCurve(s, true);
+  double worstRms = std::max(set.dorsalRail.fairRmsMm, set.ventralRail.fairRmsMm);
+  for (const auto& s : set.sections) worstRms = std::max(worstRms, s.fairRmsMm);
+  fmt::print("\n2 rails, {} sections; worst fairing RMS {:.3f} mm (digitizer tolerance {:.3f} mm)\n", set.sections.size(),
+             worstRms, recipe.digitizerMm);
+  if (!set.warnings.empty()) {
+    fmt::print("\n{} warning(s):\n", set.warnings.size());
+    for (const auto& w : set.warnings) fmt::print("  warning: {}\n", w.str());
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
 
 void addCheckCommand(CLI::App& app) {
-  auto* sub = app.add_subcommand("check", "(not available yet)");
-  sub->callback([] { throw Error(ErrorKind::Input, "'check' is not available in this build yet"); });
+  auto args = std::make_shared<InputArguments>();
+  auto* sub = app.add_subcommand("check", "validate inputs only; prints what was found");
+  addInputOptions(*sub, *args);
+  sub->callback([args] { runCheck(*args); });
 }
 
 }  // namespace bodymodel::app

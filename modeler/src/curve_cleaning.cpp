@@ -1,0 +1,68 @@
+#include "bodymodel/curve_cleaning.hpp"
+
+#include <fmt/format.h>
+
+namespace bodymodel {
+namespace {
+std::string curveLabel(const DigitizedCurve& c) { return c.name.empty() ? std::string("unnamed curve") : "'" + c.name + "'"; }
+
+double distanceToSegment(const Point3& p, const Point3& a, const Point3& b) {
+  const Point3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+}  // namespace
+
+void removeDuplicatePoints(DigitizedCurve& curve, double minDistanceMm, bool closed, Warnings& warnings) {
+  std::vector<DigitizedPoint> kept;
+  kept.reserve(curve.points.size());
+  for (const DigitizedPoint& p : curve.points) {
+    if (!kept.empty() && (p.position - kept.back().position).norm() < minDistanceMm) {
+      warnings.push_back({p.source, fmt::format("duplicate point in {} removed (repeats line {})",
+                                                curveLabel(curve), kept.back().source.line)});
+      continue;
+    }
+    kept.push_back(p);
+  }
+  if (closed && kept.size() > 2 && (kept.back().position - kept.front().position).norm() < minDistanceMm) {
+    warnings.push_back({kept.back().source, fmt::format("last point of {} repeats its first point; removed",
+                                                        curveLabel(curve))});
+    kept.pop_back();
+  }
+  curve.points = std::move(kept);
+}
+
+void removeStylusSlips(DigitizedCurve& curve, double slipDistanceMm, bool closed, Warnings& warnings) {
+  auto& pts = curve.points;
+  // Remove the worst spike first, then look again: a slip distorts its neighbours' test.
+  while (pts.size() >= 5) {
+    const std::size_t n = pts.size();
+    double worst = 0.0;
+    std::size_t worstIndex = n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!closed && (i == 0 || i + 1 == n)) continue;
+      const Point3& a = pts[(i + n - 1) % n].position;
+      const Point3& b = pts[(i + 1) % n].position;
+      const double off = distanceToSegment(pts[i].position, a, b);
+      if (off > slipDistanceMm && off > (b - a).norm() && off > worst) {
+        worst = off;
+        worstIndex = i;
+      }
+    }
+    if (worstIndex == n) break;
+    warnings.push_back({pts[worstIndex].source,
+                        fmt::format("stylus slip in {} removed: point lies {:.2f} mm off its neighbours",
+                                    curveLabel(curve), worst)});
+    pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(worstIndex));
+  }
+}
+
+double polylineLength(const std::vector<DigitizedPoint>& points, bool closed) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i].position - points[i - 1].position).norm();
+  if (closed && points.size() > 2) length += (points.front().position - points.back().position).norm();
+  return length;
+}
+
+}  // namespace bodymodel

@@ -1,0 +1,278 @@
+#include "bodymodel/curve_model.hpp"
+
+#include <GCPnts_AbscissaPoint.hxx>
+#include <GeomAdaptor_Curve.hxx>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <numeric>
+
+#include "bodymodel/body_frame.hpp"
+#include "bodymodel/curve_cleaning.hpp"
+
+namespace bodymodel {
+namespace {
+
+Point3 toPoint(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
+
+std::string where(const SourceLocation& s) { return s.empty() ? std::string("?") : s.str(); }
+
+bool isRail(CurveRole r) { return r == CurveRole::Rail || r == CurveRole::DorsalRail || r == CurveRole::VentralRail; }
+
+std::vector<Point3> positions(const DigitizedCurve& c) {
+  std::vector<Point3> out;
+  out.reserve(c.points.size());
+  for (const auto& p : c.points) out.push_back(p.position);
+  return out;
+}
+
+// Number in a section's name ("section 7" -> 7), or -1.
+long nameNumber(const std::string& name) {
+  const auto digit = std::find_if(name.begin(), name.end(), [](unsigned char ch) { return std::isdigit(ch); });
+  if (digit == name.end()) return -1;
+  return std::strtol(&*digit, nullptr, 10);
+}
+
+FairedCurve fair(DigitizedCurve curve, bool closed, const Eigen::Isometry3d& toBody, double rawGap,
+                 const CurveModelOptions& o, Warnings& warnings) {
+  FairedCurve f;
+  f.name = curve.name;
+  f.role = curve.role;
+  f.source = curve.source;
+  f.closureGapMm = rawGap;
+  for (auto& p : curve.points) {
+    p.position = toBody * p.position;
+    if (p.stylus.squaredNorm() > 0) p.stylus = toBody.linear() * p.stylus;
+  }
+  f.points = std::move(curve.points);
+  std::vector<Point3> pts;
+  for (const auto& p : f.points) pts.push_back(p.position);
+  const CurveFit fit = closed ? fitClosedCurve(pts, o.fit) : fitOpenCurve(pts, o.fit);
+  f.curve = fit.curve;
+  f.fairRmsMm = fit.rms;
+  f.fairMaxMm = fit.max;
+  f.worstPoint = f.points[fit.worst].source;
+  GeomAdaptor_Curve adaptor(f.curve);
+  f.lengthMm = GCPnts_AbscissaPoint::Length(adaptor);
+  if (f.fairRmsMm > o.digitizerToleranceMm)
+    warnings.push_back({f.source, fmt::format("'{}': fairing RMS {:.3f} mm exceeds the digitizer tolerance {:.3f} mm; "
+                                              "is the point spacing too coarse for its shape?",
+                                              f.name, f.fairRmsMm, o.digitizerToleranceMm)});
+  return f;
+}
+
+// Closest approach of a section to a rail: dense samples, then alternating projections.
+RailContact contact(const FairedCurve& section, const FairedCurve& rail) {
+  constexpr int kSectionSamples = 256, kRailSamples = 2048;
+  double bestD = 1e300, bestS = 0, bestR = 0;
+  std::vector<Point3> railPts(kRailSamples + 1);
+  for (int j = 0; j <= kRailSamples; ++j) railPts[j] = toPoint(rail.curve->Value(double(j) / kRailSamples));
+  for (int i = 0; i < kSectionSamples; ++i) {
+    const double s = double(i) / kSectionSamples;
+    const Point3 p = toPoint(section.curve->Value(s));
+    for (int j = 0; j <= kRailSamples; ++j) {
+      const double d = (railPts[j] - p).squaredNorm();
+      if (d < bestD) bestD = d, bestS = s, bestR = double(j) / kRailSamples;
+    }
+  }
+  for (int iter = 0; iter < 8; ++iter) {
+    bestR = closestParameter(*rail.curve, toPoint(section.curve->Value(bestS)), bestR);
+    bestS = closestParameter(*section.curve, toPoint(rail.curve->Value(bestR)), bestS);
+  }
+  RailContact c;
+  c.sectionParameter = bestS - std::floor(bestS);
+  c.railParameter = bestR;
+  c.point = toPoint(rail.curve->Value(bestR));
+  c.gapMm = (toPoint(section.curve->Value(bestS)) - c.point).norm();
+  return c;
+}
+
+// x of a section as a function of the angle around the body axis, in `bins` bins (NaN where
+// the section has no sample). Used to tell whether two sections cross.
+std::vector<double> xByAngle(const FairedCurve& s, int bins) {
+  const Point3 centre = 0.5 * (s.dorsal.point + s.ventral.point);
+  std::vector<double> sum(bins, 0.0), count(bins, 0.0);
+  constexpr int kSamples = 720;
+  for (int i = 0; i < kSamples; ++i) {
+    const Point3 p = toPoint(s.curve->Value(double(i) / kSamples));
+    const double angle = std::atan2(p.y() - centre.y(), p.z() - centre.z());  // 0 = dorsal
+    int b = static_cast<int>(std::floor((angle + M_PI) / (2 * M_PI) * bins));
+    b = std::clamp(b, 0, bins - 1);
+    sum[b] += p.x();
+    count[b] += 1;
+  }
+  std::vector<double> x(bins, std::nan(""));
+  for (int b = 0; b < bins; ++b)
+    if (count[b] > 0) x[b] = sum[b] / count[b];
+  return x;
+}
+
+// Winding number of a section around the body axis through its rail contacts.
+int windingAroundAxis(const FairedCurve& s) {
+  const Point3 centre = 0.5 * (s.dorsal.point + s.ventral.point);
+  constexpr int kSamples = 720;
+  double total = 0.0, previous = 0.0;
+  for (int i = 0; i <= kSamples; ++i) {
+    const Point3 p = toPoint(s.curve->Value(double(i % kSamples) / kSamples));
+    const double angle = std::atan2(p.y() - centre.y(), p.z() - centre.z());
+    if (i > 0) {
+      double step = angle - previous;
+      if (step > M_PI) step -= 2 * M_PI;
+      if (step < -M_PI) step += 2 * M_PI;
+      total += step;
+    }
+    previous = angle;
+  }
+  return static_cast<int>(std::lround(total / (2 * M_PI)));
+}
+
+}  // namespace
+
+CurveSet buildCurveSet(const DigitizedSession& session, const CurveModelOptions& o) {
+  CurveSet set;
+  set.warnings = session.warnings;
+
+  struct Work {
+    DigitizedCurve curve;
+    bool closed = false;
+    double rawGap = 0.0;
+  };
+  std::vector<Work> work;
+  SourceLocation firstSource;
+  int unnamed = 0;
+  for (const DigitizedCurve& original : session.curves) {
+    if (original.points.empty()) continue;
+    Work w;
+    w.curve = original;
+    DigitizedCurve& c = w.curve;
+    if (firstSource.empty()) firstSource = c.source.empty() ? c.points.front().source : c.source;
+    if (c.source.empty()) c.source = c.points.front().source;
+    if (c.name.empty()) c.name = fmt::format("curve {}", ++unnamed);
+    if (const auto it = o.roles.find(original.name); it != o.roles.end()) c.role = it->second;
+    else if (c.role == CurveRole::Unknown) c.role = roleFromName(c.name);
+    w.rawGap = (c.points.back().position - c.points.front().position).norm();
+    const double rawLength = polylineLength(c.points, false);
+    w.closed = c.role == CurveRole::Section || (c.role == CurveRole::Unknown && w.rawGap < o.closedGapFraction * rawLength);
+    removeDuplicatePoints(c, o.duplicateDistanceMm, w.closed, set.warnings);
+    if (c.points.size() < 2)
+      throwInputError(c.source, fmt::format("curve '{}' is made only of repeated points; expected a traced curve", c.name));
+    removeStylusSlips(c, o.slipDistanceMm, w.closed, set.warnings);
+    if (c.role == CurveRole::Unknown) c.role = w.closed ? CurveRole::Section : CurveRole::Rail;
+    if (c.role == CurveRole::Section && c.points.size() < o.minSectionPoints)
+      throwInputError(c.source, fmt::format("section '{}' has {} points; expected at least {} points around a cross-section",
+                                            c.name, c.points.size(), o.minSectionPoints));
+    if (isRail(c.role) && c.points.size() < 4)
+      throwInputError(c.source, fmt::format("rail '{}' has {} points; expected at least 4 along the body", c.name, c.points.size()));
+    work.push_back(std::move(w));
+  }
+  if (work.empty()) throwInputError(firstSource, "the session holds no points; expected two rails and the sections");
+
+  // Rails.
+  std::vector<std::size_t> rails, sections;
+  for (std::size_t i = 0; i < work.size(); ++i) (isRail(work[i].curve.role) ? rails : sections).push_back(i);
+  if (rails.empty())
+    throwInputError(firstSource, fmt::format("no rails: the session has {} closed curves and no open one; expected two open "
+                                             "rails (dorsal and ventral edges)", sections.size()));
+  if (rails.size() == 1)
+    throwInputError(work[rails[0]].curve.source, fmt::format("only one rail ('{}'); expected two open rails (dorsal and ventral edges)",
+                                                             work[rails[0]].curve.name));
+  if (rails.size() > 2) {
+    const auto& c = work[rails[2]].curve;
+    throwInputError(c.source, fmt::format("a third rail '{}'; expected exactly two open curves, the dorsal and ventral rails "
+                                          "(the others are '{}' at {} and '{}' at {})",
+                                          c.name, work[rails[0]].curve.name, where(work[rails[0]].curve.source),
+                                          work[rails[1]].curve.name, where(work[rails[1]].curve.source)));
+  }
+  if (sections.size() < 2)
+    throwInputError(sections.empty() ? firstSource : work[sections[0]].curve.source,
+                    fmt::format("{} section(s) found; expected at least 2 closed cross-sections", sections.size()));
+  std::size_t dorsalIndex = rails[0], ventralIndex = rails[1];
+  {
+    const CurveRole r0 = work[rails[0]].curve.role, r1 = work[rails[1]].curve.role;
+    if (r0 == r1 && r0 != CurveRole::Rail)
+      throwInputError(work[rails[1]].curve.source, fmt::format("rails '{}' and '{}' are both named {}; expected one dorsal and one ventral",
+                                                               work[rails[0]].curve.name, work[rails[1]].curve.name, toString(r0)));
+    if (r0 == CurveRole::VentralRail || r1 == CurveRole::DorsalRail) {
+      std::swap(dorsalIndex, ventralIndex);
+    } else if (r0 == CurveRole::Rail && r1 == CurveRole::Rail && o.up) {
+      auto meanUp = [&](std::size_t i) {
+        double s = 0;
+        for (const auto& p : work[i].curve.points) s += p.position.dot(*o.up);
+        return s / work[i].curve.points.size();
+      };
+      if (meanUp(rails[1]) > meanUp(rails[0])) std::swap(dorsalIndex, ventralIndex);
+    }
+  }
+  work[dorsalIndex].curve.role = CurveRole::DorsalRail;
+  work[ventralIndex].curve.role = CurveRole::VentralRail;
+
+  // Body frame.
+  const BodyFrameFit frame = findBodyFrame(positions(work[dorsalIndex].curve), positions(work[ventralIndex].curve), o.snout);
+  if (frame.reverseDorsal) std::reverse(work[dorsalIndex].curve.points.begin(), work[dorsalIndex].curve.points.end());
+  if (frame.reverseVentral) std::reverse(work[ventralIndex].curve.points.begin(), work[ventralIndex].curve.points.end());
+  set.digitizerToBody = frame.digitizerToBody;
+  set.bodyLengthMm = frame.lengthMm;
+  if (frame.lengthMm < 30.0 || frame.lengthMm > 3000.0)
+    set.warnings.push_back({firstSource, fmt::format("the body is {:.1f} mm long; are the units right (mm, cm or in)?", frame.lengthMm)});
+  for (auto [gap, end] : {std::pair{frame.snoutGapMm, "snout"}, std::pair{frame.tailGapMm, "tail"}})
+    if (gap > 2 * o.railContactMm)
+      set.warnings.push_back({work[dorsalIndex].curve.source,
+                              fmt::format("the rails end {:.2f} mm apart at the {}; expected them to meet", gap, end)});
+
+  // Fairing in the body frame.
+  set.dorsalRail = fair(work[dorsalIndex].curve, false, set.digitizerToBody, work[dorsalIndex].rawGap, o, set.warnings);
+  set.ventralRail = fair(work[ventralIndex].curve, false, set.digitizerToBody, work[ventralIndex].rawGap, o, set.warnings);
+  for (std::size_t i : sections) {
+    FairedCurve s = fair(work[i].curve, true, set.digitizerToBody, work[i].rawGap, o, set.warnings);
+    s.dorsal = contact(s, set.dorsalRail);
+    s.ventral = contact(s, set.ventralRail);
+    s.stationMm = 0.5 * (s.dorsal.point.x() + s.ventral.point.x());
+    for (const auto& [c, railName] : {std::pair{&s.dorsal, "dorsal"}, std::pair{&s.ventral, "ventral"}})
+      if (c->gapMm > o.railContactMm)
+        throwInputError(s.source, fmt::format("section '{}' passes {:.2f} mm from the {} rail; expected it to meet the rail "
+                                              "within {:.2f} mm", s.name, c->gapMm, railName, o.railContactMm));
+    if (std::abs(windingAroundAxis(s)) != 1)
+      throwInputError(s.source, fmt::format("section '{}' does not go once around the body between the rails; expected a closed "
+                                            "loop around the body axis", s.name));
+    set.sections.push_back(std::move(s));
+  }
+
+  // Order snout -> tail, and check order against numbered names, and crossings.
+  std::stable_sort(set.sections.begin(), set.sections.end(),
+                   [](const FairedCurve& a, const FairedCurve& b) { return a.stationMm < b.stationMm; });
+  {
+    std::vector<long> numbers;
+    for (const auto& s : set.sections) numbers.push_back(nameNumber(s.name));
+    const bool allNumbered = std::all_of(numbers.begin(), numbers.end(), [](long n) { return n >= 0; });
+    if (allNumbered && numbers.size() >= 3) {
+      const bool increasing = numbers.back() > numbers.front();
+      for (std::size_t k = 1; k < numbers.size(); ++k)
+        if ((numbers[k] > numbers[k - 1]) != increasing || numbers[k] == numbers[k - 1]) {
+          const auto& s = set.sections[k];
+          throwInputError(s.source, fmt::format("section '{}' lies between '{}' and '{}' along the body (at x = {:.1f} mm); "
+                                                "expected the numbers in section names to follow the body from snout to tail",
+                                                s.name, set.sections[k - 1].name,
+                                                k + 1 < numbers.size() ? set.sections[k + 1].name : std::string("the tail"),
+                                                s.stationMm));
+        }
+    }
+  }
+  constexpr int kBins = 48;
+  std::vector<std::vector<double>> profiles;
+  for (const auto& s : set.sections) profiles.push_back(xByAngle(s, kBins));
+  for (std::size_t k = 1; k < set.sections.size(); ++k) {
+    double lowest = 1e300;
+    for (int b = 0; b < kBins; ++b)
+      if (!std::isnan(profiles[k][b]) && !std::isnan(profiles[k - 1][b]))
+        lowest = std::min(lowest, profiles[k][b] - profiles[k - 1][b]);
+    if (lowest <= 0.0)
+      throwInputError(set.sections[k].source,
+                      fmt::format("section '{}' crosses section '{}' ({}); expected cross-sections that do not intersect",
+                                  set.sections[k].name, set.sections[k - 1].name, where(set.sections[k - 1].source)));
+  }
+  return set;
+}
+
+}  // namespace bodymodel

@@ -1,0 +1,167 @@
+// The curve model on an analytic spindle: roles, frame, order, fairing, and every
+// geometric bad input the curve model owns (each error names file:line).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "bodymodel/curve_model.hpp"
+#include "modeler/synthetic_session.hpp"
+
+using namespace bodymodel;
+using bodymodel::testing::makeSpindleSession;
+using bodymodel::testing::SyntheticOptions;
+
+namespace {
+Eigen::Isometry3d somePose() {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) *
+                   Eigen::AngleAxisd(2.1, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(250, -120, 40);
+  return pose;
+}
+
+std::string errorOf(const DigitizedSession& s, const CurveModelOptions& o = {}) {
+  try {
+    buildCurveSet(s, o);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST(CurveModel, RecoversTheBodyFrameFromAPosedSession) {
+  SyntheticOptions so;
+  so.pose = somePose();
+  const CurveSet set = buildCurveSet(makeSpindleSession(so));
+  EXPECT_NEAR(set.bodyLengthMm, 100.0, 1e-6);
+  // digitizerToBody undoes the pose
+  const Eigen::Isometry3d identity = set.digitizerToBody * so.pose;
+  EXPECT_LT((identity.matrix() - Eigen::Matrix4d::Identity()).norm(), 1e-6);
+  EXPECT_EQ(set.dorsalRail.role, CurveRole::DorsalRail);
+  EXPECT_EQ(set.ventralRail.role, CurveRole::VentralRail);
+  ASSERT_EQ(set.sections.size(), 6u);
+  for (std::size_t k = 1; k < set.sections.size(); ++k) EXPECT_LT(set.sections[k - 1].stationMm, set.sections[k].stationMm);
+  EXPECT_NEAR(set.sections[0].stationMm, 10.0, 0.05);
+  for (const auto& s : set.sections) {
+    EXPECT_LT(s.dorsal.gapMm, 0.05);
+    EXPECT_LT(s.ventral.gapMm, 0.05);
+    EXPECT_GT(s.dorsal.point.z(), 0.0);
+    EXPECT_LT(s.ventral.point.z(), 0.0);
+    EXPECT_LT(s.fairRmsMm, 0.05);  // exact points on a smooth ellipse
+  }
+}
+
+TEST(CurveModel, UnlabelledCurvesGetRolesFromShapeAndTheSnoutFromTheHeightProfile) {
+  SyntheticOptions so;
+  so.labelled = false;
+  so.pose = somePose();
+  DigitizedSession s = makeSpindleSession(so);
+  // trace the rails tail -> snout: the frame must still put the snout at the origin
+  std::reverse(s.curves[0].points.begin(), s.curves[0].points.end());
+  std::reverse(s.curves[1].points.begin(), s.curves[1].points.end());
+  const CurveSet set = buildCurveSet(s);
+  EXPECT_EQ(set.sections.size(), 6u);
+  const Eigen::Isometry3d identity = set.digitizerToBody * so.pose;
+  EXPECT_LT((identity.matrix() - Eigen::Matrix4d::Identity()).norm(), 1e-6);
+}
+
+TEST(CurveModel, UpAxisDecidesWhichUnnamedRailIsDorsal) {
+  SyntheticOptions so;
+  so.labelled = false;
+  DigitizedSession s = makeSpindleSession(so);
+  std::swap(s.curves[0], s.curves[1]);  // ventral rail first
+  CurveModelOptions o;
+  o.up = Eigen::Vector3d::UnitZ();
+  const CurveSet set = buildCurveSet(s, o);
+  EXPECT_GT(set.dorsalRail.points[10].position.z(), 0.0);
+  EXPECT_GT(set.digitizerToBody.linear()(2, 2), 0.99);  // body z = digitizer z
+  // without `up`, the first open curve is dorsal: the fish comes out upside down
+  const CurveSet flipped = buildCurveSet(s);
+  EXPECT_LT(flipped.digitizerToBody.linear()(2, 2), -0.99);
+}
+
+TEST(CurveModel, DuplicatesAndStylusSlipsAreRemovedWithWarningsNamingTheirLines) {
+  DigitizedSession s = makeSpindleSession();
+  auto& ring = s.curves[3].points;
+  ring.insert(ring.begin() + 5, ring[4]);  // a duplicate
+  ring[11].position += Point3(0, 0, 6.0);  // a slip off the cast
+  const std::size_t slipLine = ring[11].source.line;
+  const CurveSet set = buildCurveSet(s);
+  bool duplicate = false, slip = false;
+  for (const auto& w : set.warnings) {
+    duplicate |= w.message.find("duplicate") != std::string::npos && w.where.line == ring[5].source.line;
+    slip |= w.message.find("slip") != std::string::npos && w.where.line == slipLine;
+  }
+  EXPECT_TRUE(duplicate);
+  EXPECT_TRUE(slip);
+  EXPECT_EQ(set.sections[1].points.size(), 23u);
+  EXPECT_LT(set.sections[1].fairMaxMm, 0.1);
+}
+
+TEST(CurveModelBadInput, SectionWithTooFewPoints) {
+  SyntheticOptions so;
+  DigitizedSession s = makeSpindleSession(so);
+  s.curves[4].points.resize(4);
+  EXPECT_NE(errorOf(s).find("synthetic.txt:" + std::to_string(s.curves[4].source.line) + ": section 'section 3' has 4 points"),
+            std::string::npos) << errorOf(s);
+}
+
+TEST(CurveModelBadInput, CurveOfRepeatedPoints) {
+  DigitizedSession s = makeSpindleSession();
+  for (auto& p : s.curves[2].points) p.position = s.curves[2].points[0].position;
+  const std::string e = errorOf(s);
+  EXPECT_NE(e.find("synthetic.txt:" + std::to_string(s.curves[2].source.line) + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find("only of repeated points"), std::string::npos) << e;
+}
+
+TEST(CurveModelBadInput, NoRails) {
+  DigitizedSession s = makeSpindleSession();
+  s.curves.erase(s.curves.begin(), s.curves.begin() + 2);
+  const std::string e = errorOf(s);
+  EXPECT_NE(e.find("synthetic.txt:" + std::to_string(s.curves[0].source.line) + ": no rails"), std::string::npos) << e;
+}
+
+TEST(CurveModelBadInput, ThreeRails) {
+  DigitizedSession s = makeSpindleSession();
+  DigitizedCurve extra = s.curves[0];
+  extra.name = "rail 3";
+  extra.role = CurveRole::Rail;
+  extra.source.line = 999;
+  for (auto& p : extra.points) p.position.z() += 2;
+  s.curves.push_back(extra);
+  const std::string e = errorOf(s);
+  EXPECT_NE(e.find("synthetic.txt:999: a third rail 'rail 3'"), std::string::npos) << e;
+}
+
+TEST(CurveModelBadInput, SectionFarFromTheRails) {
+  DigitizedSession s = makeSpindleSession();
+  for (auto& p : s.curves[5].points) p.position.z() += 3.0;  // lifted off the ventral rail
+  const std::string e = errorOf(s);
+  EXPECT_NE(e.find("synthetic.txt:" + std::to_string(s.curves[5].source.line) + ": section 'section 4' passes"), std::string::npos) << e;
+  EXPECT_NE(e.find("within 1.00 mm"), std::string::npos) << e;
+}
+
+TEST(CurveModelBadInput, SectionsOutOfOrder) {
+  DigitizedSession s = makeSpindleSession();
+  std::swap(s.curves[3].name, s.curves[4].name);  // "section 3" now lies before "section 2"
+  const std::string e = errorOf(s);
+  EXPECT_NE(e.find("expected the numbers in section names to follow the body"), std::string::npos) << e;
+  EXPECT_NE(e.find("synthetic.txt:"), std::string::npos) << e;
+}
+
+TEST(CurveModelBadInput, CrossingSections) {
+  SyntheticOptions so;
+  so.stations = {10, 20, 30, 45, 60, 75};
+  DigitizedSession s = makeSpindleSession(so);
+  // section 5 becomes a tilted loop on the body: dorsal at x = 42, ventral at x = 62, so it
+  // cuts through section 4 (x = 45)
+  auto& ring = s.curves[6].points;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const double a = 2 * M_PI * i / ring.size();
+    ring[i].position = bodymodel::testing::spindleSectionPoint(52.0 - 10.0 * std::cos(a), a);
+  }
+  const std::string e = errorOf(s);
+  EXPECT_NE(e.find("crosses section"), std::string::npos) << e;
+  EXPECT_NE(e.find("synthetic.txt:"), std::string::npos) << e;
+}
