@@ -1,0 +1,35 @@
+#pragma once
+// truth.json of a simulated session: the species parameters, seed and options, the pose
+// (body → digitizer), the stations, the noise definition, the units, every curve's place in
+// session.txt, and (when a photo was rendered) its exact body-mm → pixel mapping.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "bodymodel/simulate/simulate_cast.hpp"
+
+namespace bodymodel {
+
+// The reference photo's geometry, as returned by the renderer (exporters/photo_render.hpp).
+struct PhotoTruth {
+  std::string file = "photo-lateral.png";
+  int width = 0, height = 0;                                  // pixels
+  double pxPerMm = 10.0;                                      // nominal, before the perspective
+  double gridMm = 10.0;
+  Eigen::Matrix3d bodyToGrid = Eigen::Matrix3d::Identity();   // body (x, z) mm → grid mm
+  Eigen::Matrix3d gridToPixel = Eigen::Matrix3d::Identity();  // grid mm → pixel (homography)
+  Eigen::Matrix3d bodyToPixel = Eigen::Matrix3d::Identity();  // body (x, z) mm → pixel
+};
+
+struct TruthFiles {
+  std::string session = "session.txt";
+  std::string mesh = "truth.obj";
+  int meshLongitudinal = 200;  // the truth mesh grid, L × A
+  int meshAround = 48;
+};
+
+// Deterministic JSON text (2-space indent, keys in a fixed order, trailing newline).
+std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& files,
+                                const std::optional<PhotoTruth>& photo);
+
+}  // namespace bodymodel

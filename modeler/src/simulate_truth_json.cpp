@@ -1,0 +1,118 @@
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "bodymodel/simulate/truth_json.hpp"
+
+namespace bodymodel {
+namespace {
+using ordered_json = nlohmann::ordered_json;
+
+template <class Matrix>
+ordered_json rows(const Matrix& m) {
+  ordered_json out = ordered_json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    ordered_json row = ordered_json::array();
+    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    out.push_back(row);
+  }
+  return out;
+}
+
+ordered_json shapeJson(const SectionShape& s) {
+  return {{"half_width_ratio", s.halfWidthRatio}, {"keel_power", s.keelPower}, {"dorsal_power", s.dorsalPower},
+          {"roundness", s.roundness}};
+}
+}  // namespace
+
+std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& files,
+                                const std::optional<PhotoTruth>& photo) {
+  const SimulateOptions& o = cast.options;
+  const BodyParameters& b = cast.body;
+  const ParametricBody body(b);
+  ordered_json j;
+  j["format"] = "bodymodel simulation truth";
+  j["version"] = 1;
+  j["species"] = "Apteronotus albifrons";
+  j["seed"] = o.seed;
+  j["units"] = o.units;
+  j["mm_per_file_unit"] = cast.mmPerFileUnit;
+  j["frame"] = "body frame: origin at the snout tip, +x toward the tail, +z dorsal, +y the fish's right; mm";
+  j["body"] = {
+      {"length_mm", b.lengthMm},
+      {"max_height_mm", b.maxHeightMm},
+      {"peak_fraction", b.peakFraction},
+      {"tip_height_mm", b.tipHeightMm},
+      {"tip_closure_mm", b.tipClosureMm},
+      {"dorsal_fraction", {b.dorsalFraction0, b.dorsalFraction1}},
+      {"shape_span_mm", {b.shapeStartMm, b.shapeEndMm}},
+      {"shape_warp", b.shapeWarp},
+      {"head_shape", shapeJson(b.head)},
+      {"trunk_shape", shapeJson(b.trunk)},
+      {"height_model", "h(x) = H*(sqrt(t)*(1-t)^b + k*t)*sqrt(1-exp(-(L-x)/l)), t = x/L; z_d = (a0 - a1*sin(pi*t))*h; z_v = z_d - h"},
+      {"section_model", "w = (1+cos(theta))/2, eta = A*sin(theta)/2*(w+eps)^p*(1-w+eps)^q, y = h*eta, z = z_v + h*w; "
+                        "shape blends head -> trunk (C2) between shape_span_mm, constant outside"},
+      {"surface_parameters", "u in [0,1): theta = 2*pi*u, u = 0 dorsal rail, 0.5 ventral rail, increasing toward +y; "
+                             "v in [0,1]: x = L*(1 - cos(pi*v))/2"},
+  };
+  j["options"] = {{"section_count", o.sectionCount}, {"noise_mm", o.noiseMm},      {"units", o.units},
+                  {"labelled", o.labelled},         {"shuffle_curves", o.shuffleCurves},
+                  {"random_directions", o.randomDirections}, {"bend_mm", o.bendMm}, {"distension", o.distension}};
+  j["noise"] = {{"rms_3d_mm", o.noiseMm},
+                {"per_axis_sigma_mm", o.noiseMm / std::sqrt(3.0)},
+                {"definition", "noise_mm is the 3-D RMS of the position error: independent Gaussian noise on each "
+                               "digitizer axis with sigma = noise_mm / sqrt(3), added in mm before the unit conversion"}};
+  j["distortions"] = {
+      {"bend_mm", o.bendMm},
+      {"bend_model", "stations past x = 50 mm rotate so the body axis follows z = bend_mm*((x-50)/(L-50))^3; the tail tip moves by bend_mm"},
+      {"distension", o.distension},
+      {"distension_model", "z -= distension*h(x)*(4s(1-s))^3*(1-w)^2, s = (x-25)/35 in [0,1], w the height fraction"},
+      {"note", "truth.obj and the photo show the undistorted body; only the traced cast is distorted"}};
+  ordered_json pose;
+  pose["body_to_digitizer"] = rows(cast.bodyToDigitizer.matrix());
+  pose["note"] = "4x4 row-major, body mm -> digitizer mm; file coordinates = digitizer mm / mm_per_file_unit";
+  j["pose"] = pose;
+  j["stations_mm"] = cast.stationsMm;
+
+  // Where each curve sits in the session file (same layout as the session writer).
+  ordered_json curves = ordered_json::array();
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < cast.truth.size(); ++i) {
+    const SimulatedCurveTruth& t = cast.truth[i];
+    if (i > 0) ++line;  // blank line between curves
+    ordered_json c;
+    c["name"] = cast.session.curves[i].name;
+    c["role"] = toString(t.role);
+    if (o.labelled) c["label_line"] = line++;
+    c["first_line"] = line;
+    line += t.body.size();
+    c["last_line"] = line - 1;
+    c["points"] = t.body.size();
+    if (t.role == CurveRole::Section) {
+      c["section_index"] = t.sectionIndex;
+      c["station_mm"] = t.stationMm;
+      c["direction"] = t.reversed ? "toward -y" : "toward +y";
+    } else {
+      c["direction"] = t.reversed ? "tail to snout" : "snout to tail";
+    }
+    curves.push_back(c);
+  }
+  j["session"] = {{"file", files.session}, {"curves", curves}};
+  j["truth_mesh"] = {{"file", files.mesh}, {"grid", {files.meshLongitudinal, files.meshAround}},
+                     {"frame", "body frame, mm; DESIGN.md grid mesh numbering"}};
+  if (photo) {
+    j["photo"] = {{"file", photo->file},
+                  {"width", photo->width},
+                  {"height", photo->height},
+                  {"px_per_mm", photo->pxPerMm},
+                  {"grid_mm", photo->gridMm},
+                  {"view", "lateral: the undistorted x-z silhouette, snout left, dorsal up"},
+                  {"pixel_convention", "x right, y down, pixel centres at integer coordinates (OpenCV)"},
+                  {"body_to_grid", rows(photo->bodyToGrid)},
+                  {"grid_to_pixel", rows(photo->gridToPixel)},
+                  {"body_to_pixel", rows(photo->bodyToPixel)},
+                  {"mapping_note", "3x3 row-major homogeneous: [px, py, w] = M * [x_mm, z_mm, 1], pixel = (px/w, py/w)"}};
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace bodymodel
