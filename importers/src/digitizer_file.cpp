@@ -1,0 +1,64 @@
+// readDigitizerFile: the reader for a path, chosen by its extension.
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <string>
+#include <system_error>
+
+#include "bodymodel/importers/digitizer.hpp"
+#include "digitizer_parse.hpp"
+
+namespace bodymodel {
+namespace detail {
+DigitizedSession readIgesFile(const std::string& path, const std::string& sourceName, const ImportOptions& options);
+}  // namespace detail
+
+namespace {
+
+std::string lowercaseExtension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+// Io error unless `path` is a readable regular file.
+void requireReadableFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throwIoError(path.string(), "cannot read: no such file");
+  if (std::filesystem::is_directory(status)) throwIoError(path.string(), "cannot read: is a directory, expected a file");
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe) throwIoError(path.string(), "cannot read: permission denied or unreadable");
+}
+
+}  // namespace
+
+DigitizedSession readDigitizerFile(const std::filesystem::path& path, const ImportOptions& options) {
+  using Reader = DigitizedSession (*)(std::istream&, const std::string&, const ImportOptions&);
+  const std::string ext = lowercaseExtension(path);
+  const std::string name = path.string();
+  Reader reader = nullptr;
+  if (ext == ".txt" || ext == ".asc" || ext == ".dat" || ext == ".xyz") reader = &readMicroScribeText;
+  else if (ext == ".csv") reader = &readCurveCsv;
+  else if (ext == ".obj") reader = &readObjPolylines;
+  else if (ext == ".stp" || ext == ".step") reader = &readStepCurves;
+  else if (ext != ".igs" && ext != ".iges")
+    throwInputError(SourceLocation{name, 0, 0},
+                    "unknown digitizer file extension '" + path.extension().string() +
+                        "'; expected .txt .asc .dat .xyz (MicroScribe text), .csv, .obj, .stp/.step or .igs/.iges");
+
+  requireReadableFile(path);
+  if (reader == nullptr) {  // IGES: OCC reads the file itself; check it is not binary first
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes = detail::readWholeStream(in, name);
+    detail::requireNoNulBytes(bytes, name);
+    if (detail::trim(bytes).empty())
+      throwInputError(SourceLocation{name, 1, 0}, "no curves (empty file); expected an IGES file");
+    return detail::readIgesFile(name, name, options);
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throwIoError(name, "cannot open for reading");
+  return reader(in, name, options);
+}
+
+}  // namespace bodymodel

@@ -1,0 +1,165 @@
+#include "digitizer_parse.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <utility>
+
+namespace bodymodel::detail {
+
+std::string readWholeStream(std::istream& in, const std::string& sourceName) {
+  if (!in) throwIoError(sourceName, "cannot read: the stream is not open or has failed");
+  std::string bytes;
+  std::streambuf* buffer = in.rdbuf();
+  if (buffer == nullptr) throwIoError(sourceName, "cannot read: no stream buffer");
+  // Chunked sgetn: far faster than istreambuf_iterator, and works on unseekable streams.
+  constexpr std::size_t kChunk = 1 << 16;
+  std::size_t used = 0;
+  while (true) {
+    bytes.resize(used + kChunk);
+    const std::streamsize got = buffer->sgetn(bytes.data() + used, static_cast<std::streamsize>(kChunk));
+    if (got <= 0) break;
+    used += static_cast<std::size_t>(got);
+  }
+  bytes.resize(used);
+  if (in.bad()) throwIoError(sourceName, "read error");
+  return bytes;
+}
+
+void requireNoNulBytes(std::string_view text, const std::string& sourceName) {
+  const void* nul = std::memchr(text.data(), '\0', text.size());
+  if (nul == nullptr) return;
+  const auto offset = static_cast<std::size_t>(static_cast<const char*>(nul) - text.data());
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + offset, '\n'));
+  throwInputError(SourceLocation{sourceName, line, 0},
+                  "binary data (NUL byte); expected a text file of digitized points");
+}
+
+std::string_view skipByteOrderMark(std::string_view text) {
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  return text;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (isBlankChar(s.front()) || s.front() == '\r')) s.remove_prefix(1);
+  while (!s.empty() && (isBlankChar(s.back()) || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+bool parseNumber(std::string_view token, double& value, bool decimalComma) {
+  if (!token.empty() && token.front() == '+') {
+    token.remove_prefix(1);
+    if (!token.empty() && (token.front() == '+' || token.front() == '-')) return false;
+  }
+  if (token.empty()) return false;
+  const char* first = token.data();
+  const char* last = token.data() + token.size();
+  char copy[64];
+  if (decimalComma && token.find(',') != std::string_view::npos) {
+    if (token.size() >= sizeof copy) return false;
+    std::replace_copy(first, last, copy, ',', '.');
+    first = copy;
+    last = copy + token.size();
+  }
+  const auto result = std::from_chars(first, last, value, std::chars_format::general);
+  if (result.ptr != last) return false;
+  if (result.ec == std::errc::result_out_of_range) {
+    // 1e400 or 1e-400: a number all the same (not an infinity typed as such); the magnitude
+    // check judges it.
+    value = std::strtod(std::string(first, last).c_str(), nullptr);
+    if (std::isinf(value)) value = std::copysign(std::numeric_limits<double>::max(), value);
+    return true;
+  }
+  return result.ec == std::errc();
+}
+
+std::string quoted(std::string_view token) {
+  constexpr std::size_t kMax = 40;
+  std::string out = "'";
+  for (std::size_t i = 0; i < token.size() && i < kMax; ++i) {
+    const auto c = static_cast<unsigned char>(token[i]);
+    if (c < 0x20 || c >= 0x7F) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (token.size() > kMax) out += "...";
+  return out + "'";
+}
+
+namespace {
+// Length of the UTF-8 sequence starting at s[i], or 0 when it is not valid UTF-8.
+std::size_t utf8SequenceLength(std::string_view s, std::size_t i) {
+  const auto b0 = static_cast<unsigned char>(s[i]);
+  if (b0 < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned min = 0;
+  if ((b0 & 0xE0) == 0xC0) { n = 2; min = 0x80; }
+  else if ((b0 & 0xF0) == 0xE0) { n = 3; min = 0x800; }
+  else if ((b0 & 0xF8) == 0xF0) { n = 4; min = 0x10000; }
+  else return 0;
+  if (i + n > s.size()) return 0;
+  unsigned code = b0 & (0x7F >> n);
+  for (std::size_t k = 1; k < n; ++k) {
+    const auto b = static_cast<unsigned char>(s[i + k]);
+    if ((b & 0xC0) != 0x80) return 0;
+    code = (code << 6) | (b & 0x3F);
+  }
+  if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
+  return n;
+}
+}  // namespace
+
+void requireTextLabel(std::string_view label, const SourceLocation& where) {
+  for (std::size_t i = 0; i < label.size();) {
+    const auto c = static_cast<unsigned char>(label[i]);
+    if ((c < 0x20 && c != '\t') || c == 0x7F)
+      throwInputError(where, "binary data (control byte " + quoted(label.substr(i, 1)) +
+                                 "); expected a text file of digitized points");
+    const std::size_t n = utf8SequenceLength(label, i);
+    if (n == 0)
+      throwInputError(where, "invalid text (not UTF-8) in " + quoted(label) +
+                                 "; expected a UTF-8 text file of digitized points");
+    i += n;
+  }
+}
+
+DigitizedPoint makePoint(const double* values, bool hasStylus, const ImportOptions& options,
+                         SourceLocation where) {
+  const int count = hasStylus ? 6 : 3;
+  for (int k = 0; k < count; ++k)
+    if (!std::isfinite(values[k]))
+      throwInputError(where, std::string(std::isnan(values[k]) ? "NaN" : "infinite") + " value in column " +
+                                 std::to_string(k + 1) + "; expected finite numbers");
+  DigitizedPoint point;
+  point.position = Point3(values[0], values[1], values[2]) * options.scaleToMm;
+  for (int k = 0; k < 3; ++k) {
+    if (!(std::abs(point.position[k]) <= options.maxAbsCoordinateMm)) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "absurd magnitude: %c = %g mm is beyond %g mm; expected coordinates of a cast "
+                    "(wrong units or a stray value?)",
+                    "xyz"[k], point.position[k], options.maxAbsCoordinateMm);
+      throwInputError(where, text);
+    }
+  }
+  if (hasStylus) point.stylus = Point3(values[3], values[4], values[5]);
+  point.source = std::move(where);
+  return point;
+}
+
+void requireSomePoints(const DigitizedSession& session, const SourceLocation& endOfInput,
+                       const std::string& whatWasExpected) {
+  for (const DigitizedCurve& curve : session.curves)
+    if (!curve.points.empty()) return;
+  throwInputError(endOfInput, "no points; expected " + whatWasExpected);
+}
+
+}  // namespace bodymodel::detail
