@@ -11,7 +11,9 @@
 #include <istream>
 #include <iterator>
 #include <regex>
+#include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "bodymodel/error.hpp"
@@ -45,7 +47,7 @@ PositionKey keyOf(const aiVector3D& p) {
 
 class MeshCollector {
  public:
-  explicit MeshCollector(const aiScene& scene) : scene_(scene) {}
+  MeshCollector(const aiScene& scene, std::string source) : scene_(scene), source_(std::move(source)) {}
 
   Mesh collect() {
     collectNode(*scene_.mRootNode, aiMatrix4x4());
@@ -80,7 +82,10 @@ class MeshCollector {
       if (face.mNumIndices < 3) continue;  // points and lines
       corners.clear();
       for (unsigned k = 0; k < face.mNumIndices; ++k) {
-        if (face.mIndices[k] >= in.mNumVertices) return;  // ValidateDataStructure prevents this
+        if (face.mIndices[k] >= in.mNumVertices)  // ValidateDataStructure should prevent this
+          throwInputError(SourceLocation{source_, 0, 0}, "a face refers to vertex " + std::to_string(face.mIndices[k]) +
+                                                              " of a mesh with " + std::to_string(in.mNumVertices) +
+                                                              " vertices; expected indices in range");
         corners.push_back(vertexIndex(transform * in.mVertices[face.mIndices[k]]));
       }
       if (corners.size() <= 4) {
@@ -93,6 +98,7 @@ class MeshCollector {
   }
 
   const aiScene& scene_;
+  std::string source_;
   Mesh mesh_;
   std::unordered_map<PositionKey, std::uint32_t, PositionHash> index_;
   bool anyMeshReferenced_ = false;
@@ -112,7 +118,7 @@ class MeshCollector {
 
 Mesh toMesh(const aiScene* scene, const Assimp::Importer& importer, const std::string& source) {
   if (scene == nullptr || scene->mRootNode == nullptr) throwImportError(source, importer.GetErrorString());
-  Mesh mesh = MeshCollector(*scene).collect();
+  Mesh mesh = MeshCollector(*scene, source).collect();
   if (mesh.faces.empty())
     throwInputError(SourceLocation{source, 0, 0}, "the file has no faces; expected a polygon mesh");
   return mesh;
