@@ -31,6 +31,16 @@ target_compile_options(bodymodel_warnings INTERFACE -Wall -Wextra -Wpedantic -Ws
   -Wno-deprecated-declarations
   -Wno-restrict)  # GCC 12 false positives inside std::string (GCC PR 105329)
 
+# libFuzzer builds (clang): our own libraries get coverage and AddressSanitizer too, so that
+# the fuzzers see inside the readers; tests/fuzz adds -fsanitize=fuzzer to the targets.
+if(BODYMODEL_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BODYMODEL_BUILD_FUZZERS needs clang: CC=clang CXX=clang++ cmake ... (scripts/run-fuzz)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
+endif()
+
 add_subdirectory(modeler)
 add_subdirectory(importers)
 add_subdirectory(exporters)

@@ -16,9 +16,19 @@ std::string readWholeStream(std::istream& in, const std::string& sourceName) {
   std::string bytes;
   std::streambuf* buffer = in.rdbuf();
   if (buffer == nullptr) throwIoError(sourceName, "cannot read: no stream buffer");
-  // Chunked sgetn: far faster than istreambuf_iterator, and works on unseekable streams.
-  constexpr std::size_t kChunk = 1 << 16;
+  // A seekable stream (file, string) is read in one go; others in chunks. Both are far faster
+  // than istreambuf_iterator.
   std::size_t used = 0;
+  const auto here = buffer->pubseekoff(0, std::ios_base::cur, std::ios_base::in);
+  const auto end = buffer->pubseekoff(0, std::ios_base::end, std::ios_base::in);
+  if (here != std::streampos(-1) && end != std::streampos(-1) && end >= here) {
+    buffer->pubseekpos(here, std::ios_base::in);
+    const auto size = static_cast<std::size_t>(end - here);
+    bytes.resize(size);
+    const std::streamsize got = buffer->sgetn(bytes.data(), static_cast<std::streamsize>(size));
+    used = got > 0 ? static_cast<std::size_t>(got) : 0;
+  }
+  constexpr std::size_t kChunk = 1 << 16;
   while (true) {
     bytes.resize(used + kChunk);
     const std::streamsize got = buffer->sgetn(bytes.data() + used, static_cast<std::streamsize>(kChunk));

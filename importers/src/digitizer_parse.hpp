@@ -40,6 +40,7 @@ class LineReader {
     return true;
   }
   std::size_t lineNumber() const { return number_; }  // of the line last returned
+  std::string_view rest() const { return rest_; }       // the text after that line
 
  private:
   std::string_view rest_;

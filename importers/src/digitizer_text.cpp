@@ -44,6 +44,24 @@ std::string_view nextToken(std::string_view line, std::size_t& pos, Separators s
   return line.substr(start, pos - start);
 }
 
+// Lines from the start of `text` up to the first blank or non-numeric-looking one: the likely
+// size of the curve that starts there. A cheap scan, so that curves are allocated once.
+std::size_t countPointLikeLines(std::string_view text) {
+  std::size_t count = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t first = pos;
+    while (first < text.size() && isBlankChar(text[first])) ++first;
+    const char c = first < text.size() ? text[first] : '\n';
+    if (!((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.')) break;
+    ++count;
+    const std::size_t end = text.find('\n', first);
+    if (end == std::string_view::npos) break;
+    pos = end + 1;
+  }
+  return count;
+}
+
 class TextSessionBuilder {
  public:
   TextSessionBuilder(const std::string& sourceName, const ImportOptions& options)
@@ -58,9 +76,11 @@ class TextSessionBuilder {
     pendingLine_ = line;
   }
 
-  void point(const double* values, bool hasStylus, std::size_t line) {
+  // `textAhead`: the text after this line; a new curve reserves the point lines it sees there.
+  void point(const double* values, bool hasStylus, std::size_t line, std::string_view textAhead) {
     if (!inCurve_) {
       DigitizedCurve& curve = session_.curves.emplace_back();
+      curve.points.reserve(countPointLikeLines(textAhead) + 1);
       curve.name = std::move(pendingName_);
       curve.role = roleFromName(curve.name);
       curve.source = SourceLocation{sourceName_, pendingLine_ != 0 ? pendingLine_ : line, 0};
@@ -142,7 +162,7 @@ DigitizedSession readMicroScribeText(std::istream& in, const std::string& source
     }
     if (count != 3 && count != 6)
       throwInputError(where, "expected 3 numbers (x y z) or 6 (x y z i j k), found " + std::to_string(count));
-    builder.point(values, count == 6, lineNumber);
+    builder.point(values, count == 6, lineNumber, lines.rest());
   }
   return builder.finish(lines.lineNumber());
 }
