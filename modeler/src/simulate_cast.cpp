@@ -183,7 +183,12 @@ SimulatedCast simulateCast(const SimulateOptions& options) {
     };
     double peak = 0.0;
     for (int i = 0; i < 720; ++i) peak = std::max(peak, std::abs(rawWobble(2 * kPi * i / 720)));
-    const double amplitude = rng.uniform(0.7, 1.0) / peak;
+    // Peak wobble 0.7–1.0 mm, less where sections are closer than 3.3 mm, so that
+    // neighbouring sections never cross (a person draws them apart on the cast).
+    double interval = 1e9;
+    if (k > 0) interval = std::min(interval, station - result.stationsMm[static_cast<std::size_t>(k - 1)]);
+    if (k + 1 < options.sectionCount) interval = std::min(interval, result.stationsMm[static_cast<std::size_t>(k + 1)] - station);
+    const double amplitude = rng.uniform(0.7, 1.0) * std::min(1.0, 0.3 * interval) / peak;
     ArcTable table([&](double t) { return body.pointAtX(station + amplitude * rawWobble(t), t); }, 0.0, 2 * kPi, 2880);
     const double total = table.total();
     const double start = rng.uniform(-2.0, 2.0);

@@ -13,7 +13,8 @@
 //    14/(n−1) (2 sections: one 102 mm interval; 60 sections: about 0.7–2.3 mm); interior
 //    stations are jittered by ±0.2·min(1, 14/(n−1)) mm;
 //  - each section is NOT planar: its x wobbles around the ring (2nd and 3rd harmonics plus a tilt,
-//    peak |Δx| 0.7–1.0 mm); it is traced as one closed loop that starts within ±2 mm of the
+//    peak |Δx| 0.7–1.0 mm, scaled down by 0.3 × the nearest station interval when that is
+//    under 3.3 mm so that neighbours never cross); it is traced as one closed loop that starts within ±2 mm of the
 //    dorsal rail, goes toward +y or −y (seeded, or +y when randomDirections is off), points every
 //    1.3–3.7 mm of arc, and stops 1.3–3.7 mm short of the first point (which is not repeated);
 //  - the cast may be distorted (bendMm, distension), then mounted at a random pose (uniform
