@@ -1,12 +1,139 @@
-// `bodymodel inspect` (not written yet: the subcommand exists so the program links).
+// `bodymodel inspect MESH... [--json] [--no-self-intersections]`: reads each mesh file and
+// prints its counts and validity (vertices, faces, parts, boundary, closed, manifold,
+// orientation, degenerate faces, self-intersection, volume, area, bounding box).
+// Exit status 0 when every file was read, 2 otherwise (each failure: "error: FILE: ...").
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
 #include "bodymodel/error.hpp"
+#include "bodymodel/importers/mesh_reader.hpp"
+#include "bodymodel/mesh_validation.hpp"
 #include "commands.hpp"
 
 namespace bodymodel::app {
+namespace {
+
+struct InspectArguments {
+  std::vector<std::string> files;
+  bool json = false;
+  bool noSelfIntersections = false;
+};
+
+const char* yesNo(bool b) { return b ? "yes" : "no"; }
+
+std::string orientation(const MeshValidation& v) {
+  if (!v.consistentlyOriented) return "inconsistent";
+  if (!v.closed) return "consistent (open surface)";
+  return v.orientedOutward ? "outward" : "inward";
+}
+
+void printText(const std::string& file, const MeshValidation& v) {
+  fmt::print("{}\n", file);
+  fmt::print("  vertices            {}\n", v.vertices);
+  fmt::print("  faces               {} ({} triangles, {} quads)\n", v.faces, v.triangleFaces, v.quadFaces);
+  fmt::print("  parts               {}\n", v.parts);
+  fmt::print("  boundary edges      {}\n", v.boundaryEdges);
+  fmt::print("  closed              {}\n", yesNo(v.closed));
+  fmt::print("  manifold            {} ({} non-manifold edges, {} non-manifold vertices)\n", yesNo(v.manifold),
+             v.nonManifoldEdges, v.nonManifoldVertices);
+  fmt::print("  orientation         {}\n", orientation(v));
+  fmt::print("  degenerate faces    {}\n", v.degenerateFaces);
+  fmt::print("  self-intersection   {}\n", v.selfIntersectionsChecked ? yesNo(v.selfIntersecting) : "not checked");
+  if (v.volume)
+    fmt::print("  volume              {:.3f} mm³\n", *v.volume);
+  else
+    fmt::print("  volume              n/a (not closed)\n");
+  fmt::print("  area                {:.3f} mm²\n", v.area);
+  const Eigen::Vector3d size = v.boxMax - v.boxMin;
+  fmt::print("  bounding box        ({:.3f}, {:.3f}, {:.3f}) to ({:.3f}, {:.3f}, {:.3f}) mm, size {:.3f} x {:.3f} x {:.3f} mm\n",
+             v.boxMin.x(), v.boxMin.y(), v.boxMin.z(), v.boxMax.x(), v.boxMax.y(), v.boxMax.z(), size.x(), size.y(),
+             size.z());
+  fmt::print("  edges               {} (shortest {:.6g} mm, longest {:.6g} mm)\n", v.edges, v.shortestEdge, v.longestEdge);
+}
+
+nlohmann::ordered_json toJson(const std::string& file, const MeshValidation& v) {
+  nlohmann::ordered_json j;
+  j["path"] = file;
+  j["vertices"] = v.vertices;
+  j["faces"] = v.faces;
+  j["triangle_faces"] = v.triangleFaces;
+  j["quad_faces"] = v.quadFaces;
+  j["triangles"] = v.triangles;
+  j["parts"] = v.parts;
+  j["edges"] = v.edges;
+  j["boundary_edges"] = v.boundaryEdges;
+  j["non_manifold_edges"] = v.nonManifoldEdges;
+  j["non_manifold_vertices"] = v.nonManifoldVertices;
+  j["closed"] = v.closed;
+  j["manifold"] = v.manifold;
+  j["orientation"] = orientation(v);
+  j["consistently_oriented"] = v.consistentlyOriented;
+  j["oriented_outward"] = v.orientedOutward;
+  j["degenerate_faces"] = v.degenerateFaces;
+  j["self_intersecting"] = v.selfIntersectionsChecked ? nlohmann::ordered_json(v.selfIntersecting) : nullptr;
+  j["volume_mm3"] = v.volume ? nlohmann::ordered_json(*v.volume) : nullptr;
+  j["area_mm2"] = v.area;
+  j["bbox_min_mm"] = {v.boxMin.x(), v.boxMin.y(), v.boxMin.z()};
+  j["bbox_max_mm"] = {v.boxMax.x(), v.boxMax.y(), v.boxMax.z()};
+  j["shortest_edge_mm"] = v.shortestEdge;
+  j["longest_edge_mm"] = v.longestEdge;
+  return j;
+}
+
+// "FILE: message", adding the file when the error does not already name it.
+std::string describe(const std::string& file, const Error& e) {
+  return e.where().file.empty() ? file + ": " + e.what() : std::string(e.what());
+}
+
+void runInspect(const InspectArguments& args) {
+  MeshValidationOptions options;
+  options.checkSelfIntersections = !args.noSelfIntersections;
+  auto report = nlohmann::ordered_json::array();
+  std::size_t failures = 0;
+  for (std::size_t i = 0; i < args.files.size(); ++i) {
+    const std::string& file = args.files[i];
+    std::string failure;
+    try {
+      const MeshValidation v = validateMesh(readMesh(file), options);
+      if (args.json) {
+        report.push_back(toJson(file, v));
+      } else {
+        if (i > 0) fmt::print("\n");
+        printText(file, v);
+      }
+    } catch (const Error& e) {
+      failure = describe(file, e);
+    } catch (const std::exception& e) {
+      failure = file + ": internal: " + e.what();
+    }
+    if (!failure.empty()) {
+      ++failures;
+      std::fflush(stdout);
+      std::fprintf(stderr, "error: %s\n", failure.c_str());
+      if (args.json) report.push_back({{"path", file}, {"error", failure}});
+    }
+  }
+  if (args.json) fmt::print("{}\n", report.dump(2));
+  std::fflush(stdout);
+  if (failures > 0) throw CLI::RuntimeError(2);  // messages already printed
+}
+
+}  // namespace
 
 void addInspectCommand(CLI::App& app) {
-  auto* sub = app.add_subcommand("inspect", "(not available yet)");
-  sub->callback([] { throw Error(ErrorKind::Input, "'inspect' is not available in this build yet"); });
+  auto args = std::make_shared<InspectArguments>();
+  auto* sub = app.add_subcommand("inspect", "counts and validity of any mesh file (OBJ PLY OFF STL 3MF glTF ...)");
+  sub->add_option("MESH", args->files, "mesh files to inspect")->required();
+  sub->add_flag("--json", args->json, "print the findings as a JSON array, one object per file");
+  sub->add_flag("--no-self-intersections", args->noSelfIntersections,
+                "skip the self-intersection test (slow on meshes of millions of faces)");
+  sub->callback([args] { runInspect(*args); });
 }
 
 }  // namespace bodymodel::app

@@ -1,0 +1,157 @@
+// `bodymodel inspect`: runs the program on files written by the mesh writers and checks
+// what it reports, in text and JSON, and its exit status.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "bodymodel/exporters/mesh_writers.hpp"
+#include "modeler/mesh_shapes.hpp"
+
+namespace bodymodel {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs `bodymodel ARGS`, capturing stdout and stderr.
+Run runBodymodel(const std::string& args, const fs::path& errFile) {
+  const std::string command = std::string("'") + BODYMODEL_BINARY_PATH + "' " + args + " 2>'" + errFile.string() + "'";
+  Run run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer;
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) run.out.append(buffer.data(), n);
+  const int raw = pclose(pipe);
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream in(errFile);
+  run.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return run;
+}
+
+class Inspect : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("bodymodel_inspect_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string quoted(const std::string& name) const { return "'" + (dir_ / name).string() + "'"; }
+  Run inspect(const std::string& args) { return runBodymodel("inspect " + args, dir_ / "stderr.txt"); }
+  fs::path dir_;
+};
+
+TEST_F(Inspect, JsonReportsKnownAnswersForEveryFormat) {
+  const Mesh cube = test::cubeMesh(10.0, {1, 2, 3});
+  Mesh open = test::cubeMesh(10.0);
+  open.faces.pop_back();
+  writeMesh(cube, dir_ / "cube.stl");
+  writeMesh(cube, dir_ / "cube.obj");
+  writeMesh(test::flipped(test::octahedronMesh(6.0)), dir_ / "inside_out.ply");
+  writeMesh(open, dir_ / "open.off");
+  writeMesh(test::combined(cube, test::cubeMesh(5.0, {30, 0, 0})), dir_ / "two.3mf");
+  writeMesh(test::combined(test::cubeMesh(10.0), test::cubeMesh(10.0, {5, 5, 5})), dir_ / "overlap.glb");
+
+  const Run run = inspect("--json " + quoted("cube.stl") + " " + quoted("cube.obj") + " " + quoted("inside_out.ply") + " " +
+                          quoted("open.off") + " " + quoted("two.3mf") + " " + quoted("overlap.glb"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto report = nlohmann::json::parse(run.out);
+  ASSERT_EQ(report.size(), 6u);
+
+  const auto& stl = report[0];
+  EXPECT_EQ(stl["path"], (dir_ / "cube.stl").string());
+  EXPECT_EQ(stl["vertices"], 8);  // STL corners merged
+  EXPECT_EQ(stl["faces"], 12);
+  EXPECT_EQ(stl["triangle_faces"], 12);
+  EXPECT_EQ(stl["parts"], 1);
+  EXPECT_EQ(stl["closed"], true);
+  EXPECT_EQ(stl["manifold"], true);
+  EXPECT_EQ(stl["orientation"], "outward");
+  EXPECT_EQ(stl["degenerate_faces"], 0);
+  EXPECT_EQ(stl["self_intersecting"], false);
+  EXPECT_NEAR(stl["volume_mm3"].get<double>(), 1000.0, 1e-3);
+  EXPECT_NEAR(stl["area_mm2"].get<double>(), 600.0, 1e-3);
+  EXPECT_NEAR(stl["bbox_min_mm"][2].get<double>(), 3.0, 1e-6);
+  EXPECT_NEAR(stl["bbox_max_mm"][0].get<double>(), 11.0, 1e-6);
+
+  const auto& obj = report[1];
+  EXPECT_EQ(obj["faces"], 6);  // quads kept
+  EXPECT_EQ(obj["quad_faces"], 6);
+  EXPECT_NEAR(obj["volume_mm3"].get<double>(), 1000.0, 1e-3);
+
+  const auto& ply = report[2];
+  EXPECT_EQ(ply["orientation"], "inward");
+  EXPECT_EQ(ply["closed"], true);
+  EXPECT_NEAR(ply["volume_mm3"].get<double>(), 4.0 / 3.0 * 216.0, 1e-3);
+
+  const auto& off = report[3];
+  EXPECT_EQ(off["closed"], false);
+  EXPECT_EQ(off["boundary_edges"], 4);
+  EXPECT_TRUE(off["volume_mm3"].is_null());
+  EXPECT_NEAR(off["area_mm2"].get<double>(), 500.0, 1e-3);
+
+  const auto& threeMf = report[4];
+  EXPECT_EQ(threeMf["parts"], 2);
+  EXPECT_NEAR(threeMf["volume_mm3"].get<double>(), 1125.0, 1e-3);
+
+  const auto& glb = report[5];
+  EXPECT_EQ(glb["self_intersecting"], true);
+  EXPECT_EQ(glb["parts"], 2);
+}
+
+TEST_F(Inspect, TextReportNamesEachFinding) {
+  writeMesh(test::uvSphereMesh(20.0, 15, 32), dir_ / "sphere.obj");
+  const Run run = inspect(quoted("sphere.obj"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out.rfind((dir_ / "sphere.obj").string() + "\n", 0), 0u) << run.out;
+  for (const char* line : {"  vertices            482\n", "  faces               512 (64 triangles, 448 quads)\n",
+                           "  parts               1\n", "  boundary edges      0\n", "  closed              yes\n",
+                           "  orientation         outward\n", "  degenerate faces    0\n", "  self-intersection   no\n"})
+    EXPECT_NE(run.out.find(line), std::string::npos) << "missing: " << line << "in:\n" << run.out;
+  EXPECT_NE(run.out.find("  volume              "), std::string::npos);
+  EXPECT_NE(run.out.find("  area                "), std::string::npos);
+  EXPECT_NE(run.out.find("  bounding box        (-20.000, -20.000, -20.000) to (20.000, 20.000, 20.000) mm"),
+            std::string::npos)
+      << run.out;
+}
+
+TEST_F(Inspect, SelfIntersectionTestCanBeSkipped) {
+  writeMesh(test::cubeMesh(1.0), dir_ / "cube.stl");
+  const Run run = inspect("--json --no-self-intersections " + quoted("cube.stl"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(nlohmann::json::parse(run.out)[0]["self_intersecting"].is_null());
+}
+
+TEST_F(Inspect, AnUnreadableFileGivesStatus2AndNamesIt) {
+  writeMesh(test::cubeMesh(1.0), dir_ / "good.stl");
+  std::ofstream(dir_ / "bad.obj") << "this is not a mesh\n";
+  const Run run = inspect("--json " + quoted("bad.obj") + " " + quoted("good.stl") + " " + quoted("missing.ply"));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("error: " + (dir_ / "bad.obj").string() + ": "), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("error: " + (dir_ / "missing.ply").string() + ": "), std::string::npos) << run.err;
+  const auto report = nlohmann::json::parse(run.out);  // the good file is still reported
+  ASSERT_EQ(report.size(), 3u);
+  EXPECT_TRUE(report[0].contains("error"));
+  EXPECT_EQ(report[1]["faces"], 12);
+  EXPECT_TRUE(report[2].contains("error"));
+}
+
+TEST_F(Inspect, NoFileIsAUsageError) {
+  const Run run = inspect("");
+  EXPECT_EQ(run.status, 2);
+}
+
+}  // namespace
+}  // namespace bodymodel
