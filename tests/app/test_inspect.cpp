@@ -18,16 +18,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct ProgramRun {
   int status = -1;
   std::string out;
   std::string err;
 };
 
 // Runs `bodymodel ARGS`, capturing stdout and stderr.
-Run runBodymodel(const std::string& args, const fs::path& errFile) {
+ProgramRun runBodymodel(const std::string& args, const fs::path& errFile) {
   const std::string command = std::string("'") + BODYMODEL_BINARY_PATH + "' " + args + " 2>'" + errFile.string() + "'";
-  Run run;
+  ProgramRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
   std::array<char, 4096> buffer;
@@ -49,7 +49,7 @@ class Inspect : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string quoted(const std::string& name) const { return "'" + (dir_ / name).string() + "'"; }
-  Run inspect(const std::string& args) { return runBodymodel("inspect " + args, dir_ / "stderr.txt"); }
+  ProgramRun inspect(const std::string& args) { return runBodymodel("inspect " + args, dir_ / "stderr.txt"); }
   fs::path dir_;
 };
 
@@ -64,7 +64,7 @@ TEST_F(Inspect, JsonReportsKnownAnswersForEveryFormat) {
   writeMesh(test::combined(cube, test::cubeMesh(5.0, {30, 0, 0})), dir_ / "two.3mf");
   writeMesh(test::combined(test::cubeMesh(10.0), test::cubeMesh(10.0, {5, 5, 5})), dir_ / "overlap.glb");
 
-  const Run run = inspect("--json " + quoted("cube.stl") + " " + quoted("cube.obj") + " " + quoted("inside_out.ply") + " " +
+  const ProgramRun run = inspect("--json " + quoted("cube.stl") + " " + quoted("cube.obj") + " " + quoted("inside_out.ply") + " " +
                           quoted("open.off") + " " + quoted("two.3mf") + " " + quoted("overlap.glb"));
   ASSERT_EQ(run.status, 0) << run.err;
   const auto report = nlohmann::json::parse(run.out);
@@ -113,7 +113,7 @@ TEST_F(Inspect, JsonReportsKnownAnswersForEveryFormat) {
 
 TEST_F(Inspect, TextReportNamesEachFinding) {
   writeMesh(test::uvSphereMesh(20.0, 15, 32), dir_ / "sphere.obj");
-  const Run run = inspect(quoted("sphere.obj"));
+  const ProgramRun run = inspect(quoted("sphere.obj"));
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out.rfind((dir_ / "sphere.obj").string() + "\n", 0), 0u) << run.out;
   for (const char* line : {"  vertices            482\n", "  faces               512 (64 triangles, 448 quads)\n",
@@ -129,7 +129,7 @@ TEST_F(Inspect, TextReportNamesEachFinding) {
 
 TEST_F(Inspect, SelfIntersectionTestCanBeSkipped) {
   writeMesh(test::cubeMesh(1.0), dir_ / "cube.stl");
-  const Run run = inspect("--json --no-self-intersections " + quoted("cube.stl"));
+  const ProgramRun run = inspect("--json --no-self-intersections " + quoted("cube.stl"));
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_TRUE(nlohmann::json::parse(run.out)[0]["self_intersecting"].is_null());
 }
@@ -137,7 +137,7 @@ TEST_F(Inspect, SelfIntersectionTestCanBeSkipped) {
 TEST_F(Inspect, AnUnreadableFileGivesStatus2AndNamesIt) {
   writeMesh(test::cubeMesh(1.0), dir_ / "good.stl");
   std::ofstream(dir_ / "bad.obj") << "this is not a mesh\n";
-  const Run run = inspect("--json " + quoted("bad.obj") + " " + quoted("good.stl") + " " + quoted("missing.ply"));
+  const ProgramRun run = inspect("--json " + quoted("bad.obj") + " " + quoted("good.stl") + " " + quoted("missing.ply"));
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find("error: " + (dir_ / "bad.obj").string() + ": "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("error: " + (dir_ / "missing.ply").string() + ": "), std::string::npos) << run.err;
@@ -149,7 +149,7 @@ TEST_F(Inspect, AnUnreadableFileGivesStatus2AndNamesIt) {
 }
 
 TEST_F(Inspect, NoFileIsAUsageError) {
-  const Run run = inspect("");
+  const ProgramRun run = inspect("");
   EXPECT_EQ(run.status, 2);
 }
 
