@@ -30,7 +30,7 @@ struct PhotoRenderOptions {
   double lightFalloff = 0.18;      // brightness drops by up to this fraction (gradient + vignette)
   double noiseSigma = 2.0;         // grey levels of Gaussian sensor noise
   int paperLevel = 228;            // reflectance grey levels: paper,
-  int gridLevel = 110;             // grid lines,
+  int gridLevel = 140;             // grid lines (lighter than the paper/fish mid-level),
   int fishLevel = 35;              // fish
   int supersample = 4;             // anti-aliasing: render at this factor, then area-average
 };
