@@ -111,16 +111,19 @@ struct Ring {
   double v = 0.0;
   std::vector<double> u;   // ascending from u0, all < u0 + period
   std::vector<Vec3> p;     // S(u[i], v)
+  std::vector<double> edgeError;  // chord error of edge i (node i to i+1), measured at its midpoint
 };
 
 void splitRing(const SurfaceEvaluator& s, const IsoVCurve& iso, double tol, double ua, const Vec3& pa,
                double ub, const Vec3& pb, int depth, Ring& ring) {
   const double um = 0.5 * (ua + ub);
   const SurfacePoint sm = s.eval(iso, um);
-  if (chordDeviation(sm, 0.5 * (pa + pb)) > tol && depth < kMaxDepth) {
+  const double error = chordDeviation(sm, 0.5 * (pa + pb));
+  if (error > tol && depth < kMaxDepth) {
     splitRing(s, iso, tol, ua, pa, um, sm.p, depth + 1, ring);
     splitRing(s, iso, tol, um, sm.p, ub, pb, depth + 1, ring);
   } else {
+    ring.edgeError.push_back(error);
     ring.u.push_back(ub);
     ring.p.push_back(pb);
   }
@@ -140,6 +143,7 @@ Ring makeRing(const SurfaceEvaluator& s, double v, double tol) {
   }
   ring.u.pop_back();  // the last node is the seam node again
   ring.p.pop_back();
+  // edgeError[i] belongs to the interval ending at node i+1: already in order.
   return ring;
 }
 
@@ -148,8 +152,13 @@ void bisectRingInterval(const SurfaceEvaluator& s, Ring& ring, std::size_t i) {
   const double ua = ring.u[i];
   const double ub = i + 1 < ring.u.size() ? ring.u[i + 1] : s.u0() + s.uPeriod();
   const double um = 0.5 * (ua + ub);
-  ring.u.insert(ring.u.begin() + static_cast<std::ptrdiff_t>(i) + 1, um);
-  ring.p.insert(ring.p.begin() + static_cast<std::ptrdiff_t>(i) + 1, s.point(s.isoV(ring.v), um));
+  const IsoVCurve iso = s.isoV(ring.v);
+  const Vec3 pa = ring.p[i], pb = ring.p[(i + 1) % ring.p.size()], pm = s.point(iso, um);
+  const auto at = static_cast<std::ptrdiff_t>(i) + 1;
+  ring.u.insert(ring.u.begin() + at, um);
+  ring.p.insert(ring.p.begin() + at, pm);
+  ring.edgeError[i] = chordDeviation(s.eval(iso, 0.5 * (ua + um)), 0.5 * (pa + pm));
+  ring.edgeError.insert(ring.edgeError.begin() + at, chordDeviation(s.eval(iso, 0.5 * (um + ub)), 0.5 * (pm + pb)));
 }
 
 // ---- stitching and measuring -------------------------------------------------------------
@@ -184,7 +193,6 @@ class BandStitcher {
 
   // Triangulates the band between rings A (lower v) and B and measures its chord error.
   void stitch(const RingView& A, const RingView& B, std::size_t band, BandResult& out) const {
-    const IsoVCurve isoA = s_.isoV(A.v), isoB = s_.isoV(B.v);
     const double dv = B.v - A.v;
     const IsoVCurve cut[3] = {s_.isoV(A.v + dv / 3), s_.isoV(A.v + dv / 2), s_.isoV(A.v + 2 * dv / 3)};
     const double cutT[3] = {1.0 / 3, 0.5, 2.0 / 3};
@@ -201,18 +209,12 @@ class BandStitcher {
       const double e = chordDeviation(s_.eval(iso, u), meshPoint);
       if (e > worst.error) worst = {band, e, onRing, side, u};
     };
-    // Samples of a triangle whose lower side runs from (ua0, a0) to (ua1, a1) and upper
-    // side from (ub0, b0) to (ub1, b1) (one of the two sides is a single vertex).
-    auto sampleTriangle = [&](double ua0, double ua1, const Vec3& a0, const Vec3& a1, double ub0, double ub1,
-                              const Vec3& b0, const Vec3& b1, bool lowerEdge, bool upperEdge) {
-      const double uam = 0.5 * (ua0 + ua1), ubm = 0.5 * (ub0 + ub1);
-      const Vec3 am = 0.5 * (a0 + a1), bm = 0.5 * (b0 + b1);
-      for (int k = 0; k < 3; ++k) {
-        const double t = cutT[k];
-        measure(cut[k], (1 - t) * uam + t * ubm, (1 - t) * am + t * bm, false, 0);
-      }
-      if (lowerEdge && A.ring) measure(isoA, uam, am, true, 0);
-      if (upperEdge && B.ring) measure(isoB, ubm, bm, true, 1);
+    // A triangle's centroid lies on the cut at t = 1/3 when its edge is on ring A, at
+    // t = 2/3 when on ring B; its ring edge is measured with the ring, its two other edges
+    // as the diagonals they are created as (each diagonal is shared by two triangles).
+    auto sampleCentroid = [&](double uam, const Vec3& am, double ubm, const Vec3& bm, int k) {
+      const double t = cutT[k];
+      measure(cut[k], (1 - t) * uam + t * ubm, (1 - t) * am + t * bm, false, 0);
     };
     // For a pole the u of the apex follows the opposite side (the collapsed edge).
     std::size_t i = 0, j = 0;
@@ -235,7 +237,7 @@ class BandStitcher {
         // Outward = S_v × S_u: (u, v) → (u, v + dv) → (u + du, v).
         out.faces.push_back({idA(i), idB(j), idA(i + 1), Mesh::kNone});
         const double ub = B.ring ? uB(j) : 0.5 * (uA(i) + uA(i + 1));
-        sampleTriangle(uA(i), uA(i + 1), pA(i), pA(i + 1), ub, ub, pB(j), pB(j), true, false);
+        sampleCentroid(0.5 * (uA(i) + uA(i + 1)), 0.5 * (pA(i) + pA(i + 1)), ub, pB(j), 0);
         // the new diagonal (a_{i+1}, b_j)
         const double ubd = B.ring ? uB(j) : uA(i + 1);
         measure(cut[1], 0.5 * (uA(i + 1) + ubd), 0.5 * (pA(i + 1) + pB(j)), false, 0);
@@ -243,7 +245,7 @@ class BandStitcher {
       } else {
         out.faces.push_back({idA(i), idB(j), idB(j + 1), Mesh::kNone});
         const double ua = A.ring ? uA(i) : 0.5 * (uB(j) + uB(j + 1));
-        sampleTriangle(ua, ua, pA(i), pA(i), uB(j), uB(j + 1), pB(j), pB(j + 1), false, true);
+        sampleCentroid(ua, pA(i), 0.5 * (uB(j) + uB(j + 1)), 0.5 * (pB(j) + pB(j + 1)), 2);
         const double uad = A.ring ? uA(i) : uB(j + 1);
         measure(cut[1], 0.5 * (uad + uB(j + 1)), 0.5 * (pA(i) + pB(j + 1)), false, 0);
         ++j;
@@ -326,6 +328,17 @@ Assembled assemble(const SurfaceEvaluator& s, const Layout& layout, double tol, 
   std::vector<BandResult> bands(R + 1);
   parallelFor(bands.size(), threads, [&](std::size_t b) { stitcher.stitch(views[b], views[b + 1], b, bands[b]); });
   out.mesh.faces.reserve(layoutTriangles(layout));
+  // Ring edges were measured when the rings were made; report them with the band above.
+  for (std::size_t k = 0; k < R; ++k) {
+    const Ring& r = layout.rings[k];
+    for (std::size_t i = 0; i < r.edgeError.size(); ++i) {
+      out.maxError = std::max(out.maxError, r.edgeError[i]);
+      if (r.edgeError[i] > tol) {
+        const double ub = i + 1 < r.u.size() ? r.u[i + 1] : s.u0() + s.uPeriod();
+        out.defects.push_back({k + 1, r.edgeError[i], true, 0, 0.5 * (r.u[i] + ub)});
+      }
+    }
+  }
   for (BandResult& b : bands) {
     out.mesh.faces.insert(out.mesh.faces.end(), b.faces.begin(), b.faces.end());
     out.maxError = std::max(out.maxError, b.maxError);

@@ -3,6 +3,7 @@
 // spheroid (or ellipsoid) of revolution as a rational Geom_BSplineSurface following the
 // body conventions (v: snout pole at x = 0 → tail pole at x = 2a; u: from the dorsal seam
 // (+z) toward the fish's right (+y)).
+#include <GeomAPI_PointsToBSplineSurface.hxx>
 #include <GeomConvert.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_Ellipse.hxx>
@@ -10,6 +11,7 @@
 #include <Geom_TrimmedCurve.hxx>
 #include <gp_Ax1.hxx>
 #include <gp_Ax2.hxx>
+#include <TColgp_Array2OfPnt.hxx>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -40,6 +42,27 @@ inline Handle(Geom_BSplineSurface) makeSpheroid(double a = 95.0, double b = 12.0
       }
   }
   return s;
+}
+
+// A 190 mm laterally flattened, fish-like non-rational surface interpolated through rings,
+// periodic in u, with collapsed pole rows.
+inline Handle(Geom_BSplineSurface) makeFittedFish() {
+  const int nu = 24, nv = 31;
+  TColgp_Array2OfPnt points(1, nu, 1, nv);
+  for (int j = 1; j <= nv; ++j) {
+    const double s = double(j - 1) / (nv - 1);
+    const double t = 0.5 * (1 - std::cos(M_PI * s));  // denser near the ends
+    const double x = 190.0 * t;
+    const double height = 14.0 * std::pow(t, 0.5) * std::pow(1 - t, 0.9) * 1.9;
+    const double width = 0.55 * height;
+    for (int i = 1; i <= nu; ++i) {
+      const double a = 2 * M_PI * (i - 1) / nu;
+      points(i, j) = gp_Pnt(x, width * std::sin(a), height * std::cos(a) * (std::cos(a) < 0 ? 1.2 : 1.0));
+    }
+  }
+  GeomAPI_PointsToBSplineSurface fit;
+  fit.Interpolate(points, Approx_IsoParametric, Standard_True);
+  return fit.Surface();
 }
 
 // Exact distance from (x, ρ) to the ellipse (x/e0)² + (ρ/e1)² = 1, e0 ≥ e1, x, ρ ≥ 0

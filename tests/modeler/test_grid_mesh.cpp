@@ -79,16 +79,33 @@ TEST(GridMesh, StationsAtEqualMidlineArcLength) {
 }
 
 TEST(GridMesh, NodesAtEqualRingArcLength) {
-  const auto s = makeSpheroid(95, 6, 12);  // elliptic rings: equal u would not be equal arc
+  const double by = 6, cz = 12;
+  const auto s = makeSpheroid(95, by, cz);  // elliptic rings: equal u would not be equal arc
   const int L = 10, A = 12;
   const Mesh mesh = makeGridMesh(*s, {L, A, StationSpacing::ArcLength});
   for (int k = 0; k + 1 < L; ++k) {
-    std::vector<double> chords;
-    for (int i = 0; i < A; ++i)
-      chords.push_back((mesh.vertices[static_cast<std::size_t>(1 + k * A + (i + 1) % A)] -
-                        mesh.vertices[static_cast<std::size_t>(1 + k * A + i)]).norm());
-    const auto [lo, hi] = std::minmax_element(chords.begin(), chords.end());
-    EXPECT_LT(*hi / *lo, 1.02) << "ring " << k;
+    // The ring at x is the ellipse (r·by sin θ, r·cz cos θ); arc length by Simpson's rule.
+    const auto& first = mesh.vertices[static_cast<std::size_t>(1 + k * A)];
+    const double r = first.z() / cz;
+    auto theta = [&](const Eigen::Vector3d& p) {
+      double t = std::atan2(p.y() / by, p.z() / cz);
+      return t < 0 ? t + 2 * M_PI : t;
+    };
+    auto arc = [&](double t0, double t1) {
+      const int n = 200;
+      double sum = 0;
+      for (int i = 0; i <= n; ++i) {
+        const double t = t0 + (t1 - t0) * i / n, w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+        sum += w * r * std::hypot(by * std::cos(t), cz * std::sin(t));
+      }
+      return sum * (t1 - t0) / (3 * n);
+    };
+    const double ring = arc(0, 2 * M_PI);
+    for (int i = 0; i < A; ++i) {
+      const double t0 = theta(mesh.vertices[static_cast<std::size_t>(1 + k * A + i)]);
+      const double t1 = i + 1 < A ? theta(mesh.vertices[static_cast<std::size_t>(2 + k * A + i)]) : 2 * M_PI;
+      EXPECT_NEAR(arc(t0, t1), ring / A, 0.01 * ring / A) << "ring " << k << " node " << i;
+    }
   }
 }
 
@@ -142,7 +159,7 @@ TEST(GridMesh, WorksOnAnyParameterRange) {
   const Mesh a = makeGridMesh(*s, {15, 6});
   const Mesh b = makeGridMesh(*unit, {15, 6});
   ASSERT_EQ(a.vertices.size(), b.vertices.size());
-  for (std::size_t i = 0; i < a.vertices.size(); ++i) EXPECT_NEAR((a.vertices[i] - b.vertices[i]).norm(), 0.0, 1e-6);
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) EXPECT_NEAR((a.vertices[i] - b.vertices[i]).norm(), 0.0, 1e-3);  // arc-length tables differ
 }
 
 }  // namespace

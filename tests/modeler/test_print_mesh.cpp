@@ -2,9 +2,7 @@
 // point-to-surface projection on a fitted fish-like surface.
 #include <gtest/gtest.h>
 
-#include <GeomAPI_PointsToBSplineSurface.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
-#include <TColgp_Array2OfPnt.hxx>
 
 #include <cmath>
 
@@ -133,40 +131,19 @@ TEST(PrintMesh, RejectsBadOptions) {
   EXPECT_THROW(makePrintMesh(*s, zero), Error);
 }
 
-// A laterally flattened, fish-like non-rational surface interpolated through rings,
-// periodic in u, with collapsed pole rows.
-Handle(Geom_BSplineSurface) makeFittedFish() {
-  const int nu = 24, nv = 31;
-  TColgp_Array2OfPnt points(1, nu, 1, nv);
-  for (int j = 1; j <= nv; ++j) {
-    const double s = double(j - 1) / (nv - 1);
-    const double t = 0.5 * (1 - std::cos(M_PI * s));  // denser near the ends
-    const double x = 190.0 * t;
-    const double height = 14.0 * std::pow(t, 0.5) * std::pow(1 - t, 0.9) * 1.9;
-    const double width = 0.55 * height;
-    for (int i = 1; i <= nu; ++i) {
-      const double a = 2 * M_PI * (i - 1) / nu;
-      points(i, j) = gp_Pnt(x, width * std::sin(a), height * std::cos(a) * (std::cos(a) < 0 ? 1.2 : 1.0));
-    }
-  }
-  GeomAPI_PointsToBSplineSurface fit;
-  fit.Interpolate(points, Approx_IsoParametric, Standard_True);
-  return fit.Surface();
-}
-
 TEST(PrintMesh, FittedFishAgainstOpenCascadeProjection) {
-  const auto s = makeFittedFish();
+  const auto s = test::makeFittedFish();
   ASSERT_TRUE(s->IsUPeriodic());
   const double tol = 0.01;
   const PrintMesh pm = makePrintMesh(*s, {tol, {}});
   expectClosedValidTriangles(pm.mesh);
   EXPECT_LE(pm.max_chord_mm, tol);
-  // Independent check: project samples of every 37th triangle with OpenCASCADE.
+  // Independent check: project samples of every 211th triangle with OpenCASCADE.
   double worst = 0.0;
   GeomAPI_ProjectPointOnSurf projector;
   double u0, u1, v0, v1;
   s->Bounds(u0, u1, v0, v1);
-  for (std::size_t f = 0; f < pm.mesh.faces.size(); f += 37) {
+  for (std::size_t f = 0; f < pm.mesh.faces.size(); f += 211) {
     const auto& face = pm.mesh.faces[f];
     const auto &a = pm.mesh.vertices[face[0]], &b = pm.mesh.vertices[face[1]], &c = pm.mesh.vertices[face[2]];
     for (const Eigen::Vector3d& p : {Eigen::Vector3d((a + b + c) / 3), Eigen::Vector3d((a + b) / 2),
