@@ -14,7 +14,7 @@ void printCurve(const FairedCurve& c, bool section) {
   const std::string dash = "-";
   fmt::print("{:<16} {:<13} {:>6} {:>9.2f} {:>9.2f} {:>8.3f} {:>8.3f} {:>9} {:>9} {:>8}\n", c.name, toString(c.role),
              c.points.size(), c.lengthMm, c.closureGapMm, c.fairRmsMm, c.fairMaxMm,
-             section ? fmt::format("{:.3f}", c.dorsal.gapMm) : dash, section ? fmt::format("{:.3f}", c.ventral.gapMm) : dash,
+             section ? fmt::format("{:.3f}", c.dorsal.traceGapMm) : dash, section ? fmt::format("{:.3f}", c.ventral.traceGapMm) : dash,
              section ? fmt::format("{:.1f}", c.stationMm) : dash);
 }
 

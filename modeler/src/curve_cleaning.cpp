@@ -4,6 +4,11 @@
 
 namespace bodymodel {
 namespace {
+// A slip goes out and comes back: its point stands off the chord of its neighbours by more than
+// this many chord lengths (an angle under ~37 degrees). A sharp keel traced every 2 mm stands
+// off by about one chord length and is kept.
+constexpr double kSpikeRatio = 1.5;
+
 std::string curveLabel(const DigitizedCurve& c) { return c.name.empty() ? std::string("unnamed curve") : "'" + c.name + "'"; }
 
 double distanceToSegment(const Point3& p, const Point3& a, const Point3& b) {
@@ -45,7 +50,7 @@ void removeStylusSlips(DigitizedCurve& curve, double slipDistanceMm, bool closed
       const Point3& a = pts[(i + n - 1) % n].position;
       const Point3& b = pts[(i + 1) % n].position;
       const double off = distanceToSegment(pts[i].position, a, b);
-      if (off > slipDistanceMm && off > (b - a).norm() && off > worst) {
+      if (off > slipDistanceMm && off > kSpikeRatio * (b - a).norm() && off > worst) {
         worst = off;
         worstIndex = i;
       }

@@ -94,8 +94,10 @@ struct Solved {
   double gcv = 0.0;
 };
 
-CurveFit fit(const std::vector<Point3>& points, bool closed, const CurveFitOptions& o) {
+CurveFit fit(const std::vector<Point3>& points, bool closed, const CurveFitOptions& o, const std::vector<double>& weights) {
   const int m = static_cast<int>(points.size());
+  if (!weights.empty() && weights.size() != points.size()) throwGeometryError("one weight per point expected");
+  auto weight = [&](int i) { return weights.empty() ? 1.0 : weights[static_cast<std::size_t>(i)]; };
   if (m < 4) throwGeometryError("a curve needs at least 4 points to be faired, found " + std::to_string(m));
   const int p = o.degree;
   int n = static_cast<int>(std::lround(o.controlPointsPerPoint * m));
@@ -128,10 +130,11 @@ CurveFit fit(const std::vector<Point3>& points, bool closed, const CurveFitOptio
       double t = result.parameters[i];
       if (closed) t -= std::floor(t);
       layout.basis(t, first[i], values[i].data());
+      const double wi = weight(i);
       for (int a = 0; a <= p; ++a) {
         const int ia = layout.pole(first[i] + a);
-        rhs.row(ia) += values[i][a] * data.row(i);
-        for (int b = 0; b <= p; ++b) normal(ia, layout.pole(first[i] + b)) += values[i][a] * values[i][b];
+        rhs.row(ia) += wi * values[i][a] * data.row(i);
+        for (int b = 0; b <= p; ++b) normal(ia, layout.pole(first[i] + b)) += wi * values[i][a] * values[i][b];
       }
     }
     const double scale = normal.trace() / std::max(penalty.trace(), 1e-300);
@@ -147,7 +150,7 @@ CurveFit fit(const std::vector<Point3>& points, bool closed, const CurveFitOptio
       for (int i = 0; i < m; ++i) {
         Eigen::RowVector3d q = Eigen::RowVector3d::Zero();
         for (int a = 0; a <= p; ++a) q += values[i][a] * c.row(layout.pole(first[i] + a));
-        rss += (q - data.row(i)).squaredNorm();
+        rss += weight(i) * (q - data.row(i)).squaredNorm();
       }
       const double dof = std::max(m - traceHat, 0.5);
       const double gcv = m * rss / (dof * dof);
@@ -203,12 +206,12 @@ double closestParameter(const Geom_BSplineCurve& curve, const Point3& point, dou
   return t;
 }
 
-CurveFit fitOpenCurve(const std::vector<Point3>& points, const CurveFitOptions& options) {
-  return fit(points, false, options);
+CurveFit fitOpenCurve(const std::vector<Point3>& points, const CurveFitOptions& options, const std::vector<double>& weights) {
+  return fit(points, false, options, weights);
 }
 
-CurveFit fitClosedCurve(const std::vector<Point3>& points, const CurveFitOptions& options) {
-  return fit(points, true, options);
+CurveFit fitClosedCurve(const std::vector<Point3>& points, const CurveFitOptions& options, const std::vector<double>& weights) {
+  return fit(points, true, options, weights);
 }
 
 }  // namespace bodymodel

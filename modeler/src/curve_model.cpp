@@ -19,6 +19,11 @@ Point3 toPoint(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
 
 std::string where(const SourceLocation& s) { return s.empty() ? std::string("?") : s.str(); }
 
+// Weight of a rail contact among a section's points when the section is refitted: the rail
+// is faired from many points, so where it crosses the section it is the better witness
+// (it also bridges the gap a person leaves where a section loop closes).
+constexpr double kAnchorWeight = 20.0;
+
 bool isRail(CurveRole r) { return r == CurveRole::Rail || r == CurveRole::DorsalRail || r == CurveRole::VentralRail; }
 
 std::vector<Point3> positions(const DigitizedCurve& c) {
@@ -35,8 +40,58 @@ long nameNumber(const std::string& name) {
   return std::strtol(&*digit, nullptr, 10);
 }
 
-FairedCurve fair(DigitizedCurve curve, bool closed, const Eigen::Isometry3d& toBody, double rawGap,
-                 const CurveModelOptions& o, Warnings& warnings) {
+// Fits a faired curve to `f.points` (body frame), with optional extra anchor points that are
+// not digitized points (the rail contacts of a section), and fills in the fairing figures of
+// the digitized points alone.
+void fitCurve(FairedCurve& f, bool closed, const std::vector<std::pair<Point3, double>>& anchors, const CurveModelOptions& o) {
+  std::vector<Point3> pts;
+  std::vector<bool> real;
+  for (const auto& p : f.points) pts.push_back(p.position), real.push_back(true);
+  std::vector<double> weights(pts.size(), 1.0);
+  if (!anchors.empty() && f.curve) {
+    // Insert each anchor where its parameter falls among the points' parameters.
+    std::vector<double> params;
+    for (const Point3& p : pts) {
+      double guess = 0.0, best = 1e300;
+      for (int i = 0; i < 200; ++i) {
+        const double d = (toPoint(f.curve->Value(i / 200.0)) - p).squaredNorm();
+        if (d < best) best = d, guess = i / 200.0;
+      }
+      const double t = closestParameter(*f.curve, p, guess);
+      params.push_back(t - std::floor(t));
+    }
+    for (const auto& [point, parameter] : anchors) {
+      std::size_t at = params.size();
+      for (std::size_t i = 1; i < params.size(); ++i)
+        if (params[i - 1] <= parameter && parameter < params[i]) at = i;
+      params.insert(params.begin() + static_cast<std::ptrdiff_t>(at), parameter);
+      pts.insert(pts.begin() + static_cast<std::ptrdiff_t>(at), point);
+      real.insert(real.begin() + static_cast<std::ptrdiff_t>(at), false);
+      weights.insert(weights.begin() + static_cast<std::ptrdiff_t>(at), kAnchorWeight);
+    }
+  }
+  const CurveFit fit = closed ? fitClosedCurve(pts, o.fit, weights) : fitOpenCurve(pts, o.fit, weights);
+  f.curve = fit.curve;
+  double sum = 0.0;
+  std::size_t count = 0, index = 0;
+  f.fairMaxMm = 0.0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (!real[i]) continue;
+    const double d = fit.distances[i];
+    sum += d * d;
+    ++count;
+    if (d >= f.fairMaxMm) {
+      f.fairMaxMm = d;
+      f.worstPoint = f.points[index].source;
+    }
+    ++index;
+  }
+  f.fairRmsMm = std::sqrt(sum / std::max<std::size_t>(count, 1));
+  GeomAdaptor_Curve adaptor(f.curve);
+  f.lengthMm = GCPnts_AbscissaPoint::Length(adaptor);
+}
+
+FairedCurve fair(DigitizedCurve curve, bool closed, const Eigen::Isometry3d& toBody, double rawGap, const CurveModelOptions& o) {
   FairedCurve f;
   f.name = curve.name;
   f.role = curve.role;
@@ -47,20 +102,15 @@ FairedCurve fair(DigitizedCurve curve, bool closed, const Eigen::Isometry3d& toB
     if (p.stylus.squaredNorm() > 0) p.stylus = toBody.linear() * p.stylus;
   }
   f.points = std::move(curve.points);
-  std::vector<Point3> pts;
-  for (const auto& p : f.points) pts.push_back(p.position);
-  const CurveFit fit = closed ? fitClosedCurve(pts, o.fit) : fitOpenCurve(pts, o.fit);
-  f.curve = fit.curve;
-  f.fairRmsMm = fit.rms;
-  f.fairMaxMm = fit.max;
-  f.worstPoint = f.points[fit.worst].source;
-  GeomAdaptor_Curve adaptor(f.curve);
-  f.lengthMm = GCPnts_AbscissaPoint::Length(adaptor);
+  fitCurve(f, closed, {}, o);
+  return f;
+}
+
+void warnIfRough(const FairedCurve& f, const CurveModelOptions& o, Warnings& warnings) {
   if (f.fairRmsMm > o.digitizerToleranceMm)
     warnings.push_back({f.source, fmt::format("'{}': fairing RMS {:.3f} mm exceeds the digitizer tolerance {:.3f} mm; "
                                               "is the point spacing too coarse for its shape?",
                                               f.name, f.fairRmsMm, o.digitizerToleranceMm)});
-  return f;
 }
 
 // Closest approach of a section to a rail: dense samples, then alternating projections.
@@ -87,6 +137,23 @@ RailContact contact(const FairedCurve& section, const FairedCurve& rail) {
   c.point = toPoint(rail.curve->Value(bestR));
   c.gapMm = (toPoint(section.curve->Value(bestS)) - c.point).norm();
   return c;
+}
+
+// How far the rail crossing lies from the polyline of the section's own points.
+void traceGap(const FairedCurve& section, RailContact& c) {
+  const auto& pts = section.points;
+  c.traceGapMm = 1e300;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Point3& a = pts[i].position;
+    const Point3& b = pts[(i + 1) % pts.size()].position;
+    const Point3 ab = b - a;
+    const double t = std::clamp((c.point - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    const double d = (a + t * ab - c.point).norm();
+    if (d < c.traceGapMm) {
+      c.traceGapMm = d;
+      c.spacingMm = ab.norm();
+    }
+  }
 }
 
 // x of a section as a function of the angle around the body axis, in `bins` bins (NaN where
@@ -222,17 +289,32 @@ CurveSet buildCurveSet(const DigitizedSession& session, const CurveModelOptions&
                               fmt::format("the rails end {:.2f} mm apart at the {}; expected them to meet", gap, end)});
 
   // Fairing in the body frame.
-  set.dorsalRail = fair(work[dorsalIndex].curve, false, set.digitizerToBody, work[dorsalIndex].rawGap, o, set.warnings);
-  set.ventralRail = fair(work[ventralIndex].curve, false, set.digitizerToBody, work[ventralIndex].rawGap, o, set.warnings);
+  set.dorsalRail = fair(work[dorsalIndex].curve, false, set.digitizerToBody, work[dorsalIndex].rawGap, o);
+  set.ventralRail = fair(work[ventralIndex].curve, false, set.digitizerToBody, work[ventralIndex].rawGap, o);
+  warnIfRough(set.dorsalRail, o, set.warnings);
+  warnIfRough(set.ventralRail, o, set.warnings);
   for (std::size_t i : sections) {
-    FairedCurve s = fair(work[i].curve, true, set.digitizerToBody, work[i].rawGap, o, set.warnings);
+    FairedCurve s = fair(work[i].curve, true, set.digitizerToBody, work[i].rawGap, o);
     s.dorsal = contact(s, set.dorsalRail);
     s.ventral = contact(s, set.ventralRail);
+    for (const auto& [c, railName] : {std::pair{&s.dorsal, "dorsal"}, std::pair{&s.ventral, "ventral"}}) {
+      traceGap(s, *c);
+      if (c->traceGapMm > o.railContactMm + 0.5 * c->spacingMm)
+        throwInputError(s.source, fmt::format("section '{}' passes {:.2f} mm from the {} rail; expected its points to meet the rail "
+                                              "within {:.2f} mm (plus half the {:.2f} mm point spacing there)",
+                                              s.name, c->traceGapMm, railName, o.railContactMm, c->spacingMm));
+    }
+    // Refit through the rail crossings so that the curve network intersects, as a sweep
+    // needs; a faired curve alone cuts the corner at a sharp keel or across the closure gap.
+    for (int round = 0; round < 2; ++round) {
+      fitCurve(s, true, {{s.dorsal.point, s.dorsal.sectionParameter}, {s.ventral.point, s.ventral.sectionParameter}}, o);
+      s.dorsal = contact(s, set.dorsalRail);
+      s.ventral = contact(s, set.ventralRail);
+    }
+    traceGap(s, s.dorsal);
+    traceGap(s, s.ventral);
+    warnIfRough(s, o, set.warnings);
     s.stationMm = 0.5 * (s.dorsal.point.x() + s.ventral.point.x());
-    for (const auto& [c, railName] : {std::pair{&s.dorsal, "dorsal"}, std::pair{&s.ventral, "ventral"}})
-      if (c->gapMm > o.railContactMm)
-        throwInputError(s.source, fmt::format("section '{}' passes {:.2f} mm from the {} rail; expected it to meet the rail "
-                                              "within {:.2f} mm", s.name, c->gapMm, railName, o.railContactMm));
     if (std::abs(windingAroundAxis(s)) != 1)
       throwInputError(s.source, fmt::format("section '{}' does not go once around the body between the rails; expected a closed "
                                             "loop around the body axis", s.name));

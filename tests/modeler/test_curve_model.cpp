@@ -139,7 +139,7 @@ TEST(CurveModelBadInput, SectionFarFromTheRails) {
   for (auto& p : s.curves[5].points) p.position.z() += 3.0;  // lifted off the ventral rail
   const std::string e = errorOf(s);
   EXPECT_NE(e.find("synthetic.txt:" + std::to_string(s.curves[5].source.line) + ": section 'section 4' passes"), std::string::npos) << e;
-  EXPECT_NE(e.find("within 1.00 mm"), std::string::npos) << e;
+  EXPECT_NE(e.find("within 1.00 mm (plus half the"), std::string::npos) << e;
 }
 
 TEST(CurveModelBadInput, SectionsOutOfOrder) {

@@ -10,7 +10,8 @@ namespace bodymodel {
 void removeDuplicatePoints(DigitizedCurve& curve, double minDistanceMm, bool closed, Warnings& warnings);
 
 // Drops isolated spikes: a point more than `slipDistanceMm` off the chord of its two
-// neighbours and farther off it than that chord is long. Open curves keep their ends.
+// neighbours and more than 1.5 times as far off it as that chord is long (it goes out and
+// comes back). Open curves keep their ends.
 void removeStylusSlips(DigitizedCurve& curve, double slipDistanceMm, bool closed, Warnings& warnings);
 
 double polylineLength(const std::vector<DigitizedPoint>& points, bool closed);

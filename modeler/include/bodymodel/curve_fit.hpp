@@ -31,12 +31,15 @@ struct CurveFit {
   double smoothing = 0.0;           // penalty weight that cross-validation chose
 };
 
-// Fits an open curve (a rail) to ordered points. Needs at least 4 points.
-CurveFit fitOpenCurve(const std::vector<Point3>& points, const CurveFitOptions& options = {});
+// Fits an open curve (a rail) to ordered points. Needs at least 4 points. `weights`, when
+// given, holds one positive weight per point (default: all 1).
+CurveFit fitOpenCurve(const std::vector<Point3>& points, const CurveFitOptions& options = {},
+                      const std::vector<double>& weights = {});
 
 // Fits a closed, periodic curve (a section) to points ordered around the loop; the
 // first point is not repeated at the end. Needs at least 4 points.
-CurveFit fitClosedCurve(const std::vector<Point3>& points, const CurveFitOptions& options = {});
+CurveFit fitClosedCurve(const std::vector<Point3>& points, const CurveFitOptions& options = {},
+                        const std::vector<double>& weights = {});
 
 // Closest parameter on `curve` to `point`, refined by Newton steps from `guess`.
 double closestParameter(const Geom_BSplineCurve& curve, const Point3& point, double guess);

@@ -30,10 +30,12 @@ enum class SnoutEnd {
 struct CurveModelOptions {
   double digitizerToleranceMm = 0.2;  // the digitizer's accuracy; fairing RMS must stay within it
   double duplicateDistanceMm = 0.02;  // consecutive points closer than this are one point
-  double slipDistanceMm = 2.0;        // a point this far off its neighbours' chord (and farther than
-                                      // that chord is long) is a stylus slip
+  double slipDistanceMm = 2.0;        // a point this far off its neighbours' chord (and 1.5 times
+                                      // farther than that chord is long) is a stylus slip
   double closedGapFraction = 0.2;     // an unnamed curve is closed when its end gap < this × its length
-  double railContactMm = 1.0;         // every section must pass this close to both rails
+  double railContactMm = 1.0;         // every section's trace must pass this close to both rails
+                                      // (plus half its point spacing there: a sparse trace of a
+                                      // sharp edge cannot get closer)
   std::size_t minSectionPoints = 5;   // fewer cannot describe a cross-section
   std::optional<Eigen::Vector3d> up;  // digitizer-frame direction that points dorsal; empty: the
                                       // first open curve is the dorsal rail
@@ -45,6 +47,8 @@ struct CurveModelOptions {
 // Where a section meets one rail.
 struct RailContact {
   double gapMm = 0.0;          // closest distance between the faired section and the faired rail
+  double traceGapMm = 0.0;     // distance from the rail crossing to the polyline of the section's points
+  double spacingMm = 0.0;      // length of that polyline's segment nearest the rail crossing
   double sectionParameter = 0; // on the section's periodic curve, [0,1)
   double railParameter = 0;    // on the rail's curve, [0,1]
   Point3 point = Point3::Zero();  // on the rail, body frame
