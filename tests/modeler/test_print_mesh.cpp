@@ -9,6 +9,7 @@
 #include "bodymodel/error.hpp"
 #include "bodymodel/print_mesh.hpp"
 #include "bodymodel/grid_mesh.hpp"
+#include "bodymodel/mesh_validation.hpp"
 #include "tess_test_surfaces.hpp"
 
 namespace bodymodel {
@@ -91,6 +92,20 @@ TEST(PrintMesh, FlattenedEllipsoidIsClosedAndHasTheRightVolume) {
   const double volume = 4.0 / 3.0 * M_PI * kA * 7.0 * kB;
   EXPECT_LT(std::abs(signedVolume(pm.mesh) - volume), 0.01 * 2 * test::spheroidArea(kA, kB));
   EXPECT_LE(pm.max_chord_mm, 0.01);
+}
+
+TEST(PrintMesh, CgalFindsItClosedOutwardAndFreeOfSelfIntersections) {
+  for (const auto& s : {makeSpheroid(kA, kB, kB), makeSpheroid(kA, 7.0, kB), test::makeFittedFish()}) {
+    const PrintMesh pm = makePrintMesh(*s, {0.02, {}});
+    const MeshValidation v = validateMesh(pm.mesh);
+    EXPECT_TRUE(v.closed);
+    EXPECT_TRUE(v.consistentlyOriented);
+    EXPECT_TRUE(v.orientedOutward);
+    EXPECT_EQ(v.parts, 1u);
+    EXPECT_EQ(v.degenerateFaces, 0u);
+    EXPECT_TRUE(v.selfIntersectionsChecked);
+    EXPECT_FALSE(v.selfIntersecting);
+  }
 }
 
 TEST(PrintMesh, TargetTriangleCountWithinOnePercent) {
