@@ -28,6 +28,7 @@ Handle(Geom_BSplineSurface) surfaceFor(int which) {
 
 struct Quality {
   std::size_t parts = 0, degenerate = 0, openEdges = 0;
+  double minAngleDeg = 180;  // smallest triangle corner
   double exactChord = -1;  // against the analytic spheroid, when the surface is one
 };
 
@@ -40,6 +41,11 @@ Quality measure(const Mesh& mesh, bool spheroid) {
     if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2] ||
         (p[f[1]] - p[f[0]]).cross(p[f[2]] - p[f[0]]).norm() < 1e-12)
       ++q.degenerate;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d e1 = p[f[(k + 1) % 3]] - p[f[k]], e2 = p[f[(k + 2) % 3]] - p[f[k]];
+      const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2)) * 180 / M_PI;
+      q.minAngleDeg = std::min(q.minAngleDeg, angle);
+    }
   }
   if (spheroid) {
     q.exactChord = 0;
@@ -57,6 +63,7 @@ void report(benchmark::State& state, const Mesh& mesh, const Quality& q) {
   state.counters["triangles"] = static_cast<double>(mesh.faces.size());
   state.counters["parts"] = static_cast<double>(q.parts);
   state.counters["degenerate"] = static_cast<double>(q.degenerate);
+  state.counters["min_angle_deg"] = q.minAngleDeg;
   state.counters["open_edges"] = static_cast<double>(q.openEdges);
   if (q.exactChord >= 0) state.counters["exact_chord_um"] = 1000 * q.exactChord;
 }
