@@ -21,9 +21,8 @@ struct DoubleTraits : OpenMesh::DefaultTraits {
 };
 using OpenMeshPoly = OpenMesh::PolyMesh_ArrayKernelT<DoubleTraits>;
 
-// Significant digits of ASCII coordinates. OpenMesh's OBJ and OFF writers pass points
-// through float32 (about 1e-5 mm on a 200 mm body, far below the 4.2 µm print layer);
-// binary PLY keeps the doubles.
+// Significant digits of ASCII coordinates. OpenMesh's writers pass points through
+// float32 (about 1e-5 mm on a 200 mm body, far below the 4.2 µm print layer).
 constexpr std::streamsize kAsciiDigits = 10;
 
 OpenMeshPoly toOpenMesh(const Mesh& mesh) {

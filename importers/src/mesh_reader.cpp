@@ -8,9 +8,11 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <fstream>
 #include <istream>
 #include <iterator>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -116,6 +118,112 @@ class MeshCollector {
                              "); expected OBJ, PLY, OFF, STL, 3MF, glTF/GLB or another format assimp reads");
 }
 
+// --- PLY structure check ------------------------------------------------------------
+// assimp 5.2's PLY reader reads past the end of a truncated or header-less binary PLY
+// (found by fuzzing: a segfault). So PLY input is checked first: a complete header, known
+// property types, and a binary body long enough for every element it declares.
+
+std::size_t plyTypeSize(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "int" || type == "uint" || type == "int32" || type == "uint32" || type == "float" || type == "float32") return 4;
+  if (type == "double" || type == "float64") return 8;
+  return 0;
+}
+
+struct PlyProperty {
+  std::size_t size = 0;       // scalar size, or the item size of a list
+  std::size_t countSize = 0;  // > 0 for a list: the size of its count
+};
+struct PlyElement {
+  std::string name;
+  std::size_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+void checkPlyStructure(const std::string& bytes, const std::string& source) {
+  std::size_t at = 0, lineNumber = 0;
+  std::string format;
+  std::vector<PlyElement> elements;
+  const auto fail = [&](const std::string& what) {
+    throwInputError(SourceLocation{source, lineNumber, 0}, what);
+  };
+  for (;;) {
+    const std::size_t end = bytes.find('\n', at);
+    if (end == std::string::npos) fail("PLY header without an 'end_header' line");
+    std::string line = bytes.substr(at, end - at);
+    at = end + 1;
+    ++lineNumber;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (lineNumber == 1) {
+      if (keyword != "ply") fail("expected 'ply' on the first line");
+    } else if (keyword == "format") {
+      words >> format;
+      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        fail("unknown PLY format '" + format + "'; expected ascii, binary_little_endian or binary_big_endian");
+    } else if (keyword == "element") {
+      PlyElement element;
+      long long count = -1;
+      std::string extra;
+      words >> element.name >> count;
+      if (!words || count < 0 || (words >> extra)) fail("expected 'element NAME COUNT'");
+      element.count = static_cast<std::size_t>(count);
+      elements.push_back(element);
+    } else if (keyword == "property") {
+      if (elements.empty()) fail("a PLY property before any element");
+      std::string type;
+      words >> type;
+      PlyProperty property;
+      if (type == "list") {
+        std::string countType, itemType;
+        words >> countType >> itemType;
+        property.countSize = plyTypeSize(countType);
+        property.size = plyTypeSize(itemType);
+        if (property.countSize == 0 || property.size == 0) fail("unknown PLY list types '" + countType + " " + itemType + "'");
+      } else {
+        property.size = plyTypeSize(type);
+        if (property.size == 0) fail("unknown PLY property type '" + type + "'");
+      }
+      elements.back().properties.push_back(property);
+    } else if (keyword == "end_header") {
+      break;
+    } else if (keyword != "comment" && keyword != "obj_info" && !keyword.empty()) {
+      fail("unknown PLY header line '" + keyword + "'");
+    }
+  }
+  if (format.empty()) fail("PLY header without a 'format' line");
+  lineNumber = 0;  // a binary body has no lines
+  if (format == "ascii") return;  // assimp's ASCII parser checks its own bounds
+  const bool bigEndian = format == "binary_big_endian";
+  const auto readCount = [&](std::size_t size) {
+    std::uint64_t value = 0;
+    for (std::size_t b = 0; b < size; ++b) {
+      const auto byte = static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + (bigEndian ? b : size - 1 - b)]));
+      value = (value << 8) | byte;
+    }
+    return value;
+  };
+  for (const PlyElement& element : elements) {
+    for (std::size_t i = 0; i < element.count; ++i) {
+      for (const PlyProperty& property : element.properties) {
+        std::uint64_t length = property.size;
+        if (property.countSize > 0) {
+          if (bytes.size() - at < property.countSize) fail("binary PLY ends inside element '" + element.name + "' " + std::to_string(i));
+          length = readCount(property.countSize) * property.size;
+          at += property.countSize;
+        }
+        if (bytes.size() - at < length) fail("binary PLY ends inside element '" + element.name + "' " + std::to_string(i));
+        at += static_cast<std::size_t>(length);
+      }
+    }
+  }
+}
+
+bool looksLikePly(const std::string& bytes) { return bytes.rfind("ply", 0) == 0; }
+
 Mesh toMesh(const aiScene* scene, const Assimp::Importer& importer, const std::string& source) {
   if (scene == nullptr || scene->mRootNode == nullptr) throwImportError(source, importer.GetErrorString());
   Mesh mesh = MeshCollector(*scene, source).collect();
@@ -131,6 +239,15 @@ Mesh readMesh(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throwIoError(path.string(), "cannot open the file (no such file)");
   if (std::filesystem::file_size(path, ec) == 0 && !ec)
     throwInputError(SourceLocation{path.string(), 0, 0}, "the file is empty; expected a mesh");
+  {
+    std::ifstream in(path, std::ios::binary);
+    char head[3] = {};
+    in.read(head, 3);
+    if (in.gcount() == 3 && std::string(head, 3) == "ply") {
+      in.seekg(0);
+      checkPlyStructure(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), path.string());
+    }
+  }
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path.string(), kImportFlags);
   return toMesh(scene, importer, path.string());
@@ -139,6 +256,7 @@ Mesh readMesh(const std::filesystem::path& path) {
 Mesh readMesh(std::istream& in, const std::string& formatHint, const std::string& sourceName) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.empty()) throwInputError(SourceLocation{sourceName, 0, 0}, "the input is empty; expected a mesh");
+  if (looksLikePly(bytes)) checkPlyStructure(bytes, sourceName);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, formatHint.c_str());
   return toMesh(scene, importer, sourceName);

@@ -202,6 +202,31 @@ TEST(MeshReader, TruncatedBinaryStlIsAnInputError) {
   EXPECT_EQ(std::string(e.what()).rfind("short.stl", 0), 0u) << e.what();
 }
 
+// Regression (fuzzing): assimp 5.2 read past the end of these binary PLY files.
+TEST(MeshReader, BrokenBinaryPlyIsRefusedBeforeAssimpSeesIt) {
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string body(36, '\0');
+  body += '\x03';
+  body.append(12, '\0');
+  EXPECT_EQ(readString(header + body, "ply").faces.size(), 1u);  // the complete file is fine
+
+  Error e = errorOf(header + body.substr(0, 40), "ply", "short.ply");
+  EXPECT_EQ(e.kind(), ErrorKind::Input);
+  EXPECT_EQ(std::string(e.what()).rfind("short.ply: ", 0), 0u) << e.what();
+  EXPECT_NE(std::string(e.what()).find("ends inside element 'face' 0"), std::string::npos) << e.what();
+
+  e = errorOf("ply\nformat binary_little_endian 1.0\nelement vertex 8rop\nproperty float y\n", "ply", "nohead.ply");
+  EXPECT_EQ(e.kind(), ErrorKind::Input);
+  EXPECT_EQ(e.where().file, "nohead.ply");
+  EXPECT_EQ(e.where().line, 3u) << e.what();  // "element vertex 8rop" is not NAME COUNT
+
+  e = errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n0\n", "ply", "type.ply");
+  EXPECT_EQ(e.where().line, 4u) << e.what();
+  EXPECT_NE(std::string(e.what()).find("unknown PLY property type 'quad'"), std::string::npos) << e.what();
+}
+
 TEST(MeshReader, AFileWithoutFacesIsAnInputError) {
   const Error e = errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n", "obj", "points.obj");
   EXPECT_EQ(e.kind(), ErrorKind::Input);
