@@ -14,7 +14,7 @@
 namespace bodymodel {
 namespace {
 
-// Double precision points: print meshes need sub-micrometre coordinates.
+// Double points, so the copy is exact (OpenMesh's writers then emit float32).
 struct DoubleTraits : OpenMesh::DefaultTraits {
   typedef OpenMesh::Vec3d Point;
   typedef OpenMesh::Vec3d Normal;
