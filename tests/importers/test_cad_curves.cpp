@@ -186,6 +186,14 @@ TEST(CadCurvesErrors, StepWithoutCurves) {
                      "bad.step:1", "binary");
 }
 
+// Found by fuzz_step: entities the OCC loader flags (here a DIRECTION with a broken real) made
+// the transfer dereference an empty field and crash; now an error naming the entity's line.
+TEST(CadCurvesErrors, StepWithFlaggedEntityIsRefused) {
+  const fs::path path = fs::path(BODYMODEL_SOURCE_DIR) / "tests/fuzz/corpus/step/crash_line_point_wrong_type.step";
+  EXPECT_INPUT_ERROR(testing::errorOf(&readStepCurves, slurp(path), "crash.step"), "crash.step:26",
+                     "invalid STEP entity #13");
+}
+
 TEST(CadCurvesErrors, IgesWithoutCurves) {
   IGESControl_Controller::Init();
   IGESControl_Writer writer("MM", 0);
