@@ -1,0 +1,59 @@
+// The body solid through STEP and IGES: one valid closed solid comes back with its volume.
+#include <gtest/gtest.h>
+
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
+#include <IGESControl_Reader.hxx>
+#include <STEPControl_Reader.hxx>
+#include <TopExp_Explorer.hxx>
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "bodymodel/body_solid.hpp"
+#include "bodymodel/curve_model.hpp"
+#include "bodymodel/exporters/cad_writers.hpp"
+#include "bodymodel/simulate/simulate_cast.hpp"
+#include "bodymodel/sweep.hpp"
+
+using namespace bodymodel;
+
+namespace {
+int countSolids(const TopoDS_Shape& s) {
+  int n = 0;
+  for (TopExp_Explorer e(s, TopAbs_SOLID); e.More(); e.Next()) ++n;
+  return n;
+}
+double volumeOf(const TopoDS_Shape& s) {
+  GProp_GProps g;
+  BRepGProp::VolumeProperties(s, g);
+  return g.Mass();
+}
+}  // namespace
+
+TEST(BodyStep, SweptSolidSurvivesStepAndIgesRoundTrips) {
+  const SimulatedCast cast = simulateCast({});
+  const BodySolid solid = makeBodySolid(sweepSurface(buildCurveSet(cast.session)).surface);
+  const auto dir = std::filesystem::temp_directory_path() / ("bodymodel_body_step_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+
+  writeStep(solid.solid, dir / "body.step", {"test fish"});
+  STEPControl_Reader step;
+  ASSERT_EQ(step.ReadFile((dir / "body.step").c_str()), IFSelect_RetDone);
+  step.TransferRoots();
+  const TopoDS_Shape fromStep = step.OneShape();
+  EXPECT_EQ(countSolids(fromStep), 1);
+  EXPECT_TRUE(BRepCheck_Analyzer(fromStep).IsValid());
+  EXPECT_NEAR(volumeOf(fromStep), solid.volumeMm3, 0.001 * solid.volumeMm3);
+
+  writeIges(solid.solid, dir / "body.igs", {"test fish"});
+  IGESControl_Reader iges;
+  ASSERT_EQ(iges.ReadFile((dir / "body.igs").c_str()), IFSelect_RetDone);
+  iges.TransferRoots();
+  const TopoDS_Shape fromIges = iges.OneShape();
+  EXPECT_EQ(countSolids(fromIges), 1);
+  EXPECT_NEAR(volumeOf(fromIges), solid.volumeMm3, 0.001 * solid.volumeMm3);
+  std::filesystem::remove_all(dir);
+}

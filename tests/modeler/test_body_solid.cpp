@@ -1,0 +1,51 @@
+// The closed solid of a swept body: valid, one closed shell, outward, and its volume agrees
+// with the analytic truth body's.
+#include <gtest/gtest.h>
+
+#include <BRepCheck_Analyzer.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Shell.hxx>
+#include <BRep_Tool.hxx>
+
+#include "bodymodel/body_solid.hpp"
+#include "bodymodel/curve_model.hpp"
+#include "bodymodel/simulate/parametric_body.hpp"
+#include "bodymodel/simulate/simulate_cast.hpp"
+#include "bodymodel/sweep.hpp"
+
+using namespace bodymodel;
+
+namespace {
+// Volume of the truth body by the divergence theorem on a dense mesh of it.
+double meshVolume(const Mesh& mesh) {
+  double v = 0.0;
+  for (const auto& f : mesh.faces) {
+    const int corners = Mesh::isTriangle(f) ? 3 : 4;
+    for (int k = 1; k + 1 < corners; ++k)
+      v += mesh.vertices[f[0]].dot(mesh.vertices[f[k]].cross(mesh.vertices[f[k + 1]])) / 6.0;
+  }
+  return v;
+}
+}  // namespace
+
+TEST(BodySolid, SweptBodyIsOneValidClosedSolidWithTheTruthVolume) {
+  SimulateOptions o;
+  o.seed = 11;
+  const SimulatedCast cast = simulateCast(o);
+  const BodySurface body = sweepSurface(buildCurveSet(cast.session));
+  const BodySolid solid = makeBodySolid(body.surface);
+  EXPECT_TRUE(BRepCheck_Analyzer(solid.solid).IsValid());
+  int shells = 0, solids = 0;
+  for (TopExp_Explorer e(solid.solid, TopAbs_SOLID); e.More(); e.Next()) ++solids;
+  for (TopExp_Explorer e(solid.solid, TopAbs_SHELL); e.More(); e.Next()) {
+    ++shells;
+    EXPECT_TRUE(BRep_Tool::IsClosed(TopoDS::Shell(e.Current())));
+  }
+  EXPECT_EQ(solids, 1);
+  EXPECT_EQ(shells, 1);
+  const double truthVolume = meshVolume(ParametricBody(cast.body).mesh(800, 256));
+  EXPECT_GT(solid.volumeMm3, 0.0);
+  // a 0.1 mm RMS surface error over ~13000 mm2 of skin moves the volume by about 1 %
+  EXPECT_NEAR(solid.volumeMm3, truthVolume, 0.015 * truthVolume) << "truth " << truthVolume;
+}
