@@ -467,17 +467,19 @@ PrintMesh makePrintMesh(const Geom_BSplineSurface& surface, const PrintMeshOptio
   Layout layout = makeLayout(s, tol, threads);
   Layout below;  // best layout with fewer triangles than wanted
   bool haveBelow = false;
+  // Aim at ½ % so the 1 % promise holds with margin; otherwise pad the closest layout below.
+  auto off = [&](const Layout& l) { return std::abs(static_cast<double>(layoutTriangles(l)) - wanted); };
   for (int iteration = 0; iteration < 30; ++iteration) {
     const double count = static_cast<double>(layoutTriangles(layout));
-    if (std::abs(count - wanted) <= 0.01 * wanted) break;
     if (count < wanted && (!haveBelow || count > static_cast<double>(layoutTriangles(below)))) {
       below = layout;
       haveBelow = true;
     }
+    if (off(layout) <= 0.005 * wanted) break;
     tol *= std::clamp(count / wanted, 0.25, 4.0);
     layout = makeLayout(s, tol, threads);
   }
-  if (std::abs(static_cast<double>(layoutTriangles(layout)) - wanted) > 0.01 * wanted) {
+  if (off(layout) > 0.005 * wanted) {
     if (!haveBelow) throwGeometryError(fmt::format("print mesh: cannot reach {} triangles", *options.targetTriangles));
     layout = std::move(below);
     padToCount(s, layout, *options.targetTriangles);
