@@ -15,8 +15,8 @@
 //   w = (1 + cos θ)/2                        (height fraction: 0 ventral rail, 1 dorsal rail)
 //   η = A · (sin θ / 2) · (w + ε)^p · (1 − w + ε)^q
 //   y = h·η,   z = z_v + h·w.
-// p > 0 narrows the ventral half into a keel, q < 0 fills the dorsal half out (rounder, more
-// box-like); A is set so that η at mid-height (w = ½) equals `halfWidthRatio`. The curve is
+// p > 0 narrows the ventral half into a keel (bottom radius (A·ε^p·(1+ε)^q)²/2 · h), q < 0
+// fills the dorsal half out (rounder, more box-like); A is set so that η at mid-height (w = ½) equals `halfWidthRatio`. The curve is
 // smooth (analytic) in θ, neither elliptical nor symmetric top/bottom. The normalized shape
 // parameters blend from `head` to `trunk` between shapeStartMm and shapeEndMm with a C2
 // (smootherstep of an exponential warp that puts most of the change near the head) and are
@@ -52,7 +52,7 @@ struct BodyParameters {
   double shapeEndMm = 105.0;      // ... and `trunk` after this x
   double shapeWarp = 3.0;         // > 0 puts more of the head→trunk change near the head
   SectionShape head{0.30, 0.15, 0.0, 0.12};
-  SectionShape trunk{0.18, 0.55, -0.15, 0.06};
+  SectionShape trunk{0.185, 0.45, -0.15, 0.35};
 };
 
 // The species parameters of the simulated A. albifrons.
