@@ -1,6 +1,9 @@
 // The `bodymodel` command-line program. Errors become "error: FILE:LINE: what is wrong"
 // on stderr with exit status 2 (bad input or usage) or 1 (internal).
 #include <CLI/CLI.hpp>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
 #include <cstdio>
 #include <exception>
 
@@ -8,6 +11,8 @@
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
+  // OpenCASCADE's translators print transfer statistics to stdout; our output is our own.
+  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
   CLI::App app{"bodymodel: digitizer sessions of animal casts to body models"};
   app.require_subcommand(1);
   bodymodel::app::addCheckCommand(app);

@@ -131,15 +131,19 @@ class RailPair {
     aV_ = aV;
     mD_ = monotoneSlopesWithEnds(v_, aD_);
     mV_ = monotoneSlopesWithEnds(v_, aV_);
+    // Faired separately from noisy points, the rails end a little apart; pull their ends
+    // together over the first and last few mm, so that the poles are single points and the
+    // rings shrink to them without folding.
+    snout_ = 0.5 * (rawDorsal(0.0) + rawVentral(0.0));
+    tail_ = 0.5 * (rawDorsal(1.0) + rawVentral(1.0));
+    dorsalEnds_ = {rawDorsal(0.0) - snout_, rawDorsal(1.0) - tail_};
+    ventralEnds_ = {rawVentral(0.0) - snout_, rawVentral(1.0) - tail_};
+    closeLength_ = std::min(0.45, kPoleBlendMm / meanLength());
   }
   // v of each section (without the two ends).
   std::vector<double> stations() const { return {v_.begin() + 1, v_.end() - 1}; }
-  Point3 dorsal(double v) const {
-    return at(dorsal_, dorsalLength_.parameterAt(monotoneValue(v_, aD_, mD_, v) * dorsalLength_.length()));
-  }
-  Point3 ventral(double v) const {
-    return at(ventral_, ventralLength_.parameterAt(monotoneValue(v_, aV_, mV_, v) * ventralLength_.length()));
-  }
+  Point3 dorsal(double v) const { return rawDorsal(v) - endPull(v, dorsalEnds_); }
+  Point3 ventral(double v) const { return rawVentral(v) - endPull(v, ventralEnds_); }
   double meanLength() const { return 0.5 * (dorsalLength_.length() + ventralLength_.length()); }
 
  private:
@@ -152,8 +156,26 @@ class RailPair {
     m.back() = (y[n - 1] - y[n - 2]) / (x[n - 1] - x[n - 2]);
     return m;
   }
+  static constexpr double kPoleBlendMm = 3.0;  // rails are pulled together over this length at each end
+  Point3 rawDorsal(double v) const {
+    return at(dorsal_, dorsalLength_.parameterAt(monotoneValue(v_, aD_, mD_, v) * dorsalLength_.length()));
+  }
+  Point3 rawVentral(double v) const {
+    return at(ventral_, ventralLength_.parameterAt(monotoneValue(v_, aV_, mV_, v) * ventralLength_.length()));
+  }
+  Point3 endPull(double v, const std::array<Point3, 2>& ends) const {
+    auto weight = [&](double d) {  // 1 at the end, 0 from closeLength_ on, C1
+      if (d >= closeLength_) return 0.0;
+      const double t = d / closeLength_;
+      return 1.0 - t * t * (3.0 - 2.0 * t);
+    };
+    return weight(v) * ends[0] + weight(1.0 - v) * ends[1];
+  }
   const Geom_BSplineCurve& dorsal_;
   const Geom_BSplineCurve& ventral_;
+  Point3 snout_, tail_;
+  std::array<Point3, 2> dorsalEnds_, ventralEnds_;
+  double closeLength_ = 0.0;
   ArcLength dorsalLength_, ventralLength_;
   std::vector<double> v_, aD_, aV_, mD_, mV_;
 };
@@ -472,8 +494,8 @@ BodySurface sweepSurface(const CurveSet& set, const SweepOptions& o) {
   // Least-squares tensor fit, refined until it reproduces the grid within the tolerance.
   std::vector<double> us(n);
   for (int j = 0; j < n; ++j) us[j] = double(j) / n;
-  int nu = o.controlPointsAround > 0 ? o.controlPointsAround : 24;
-  int nv = o.controlPointsAlong > 0 ? o.controlPointsAlong : 40;
+  int nu = o.controlPointsAround > 0 ? o.controlPointsAround : 48;
+  int nv = o.controlPointsAlong > 0 ? o.controlPointsAlong : 60;
   const bool automatic = o.controlPointsAround <= 0 || o.controlPointsAlong <= 0;
   if (nu < 4 || nv < 4) throwInputError({}, "a surface needs at least 4 control points around and along");
   for (int round = 0;; ++round) {

@@ -98,3 +98,23 @@ TEST_P(SweepAgainstTruth, SurfaceMatchesTheTruthAndTheRawPoints) {
 INSTANTIATE_TEST_SUITE_P(Seeds, SweepAgainstTruth,
                          ::testing::Values(Case{1, 15, "mm"}, Case{2, 15, "in"}, Case{3, 5, "mm"}, Case{4, 40, "mm"},
                                            Case{5, 25, "in"}, Case{6, 10, "mm"}));
+
+TEST(Sweep, PolesCloseWithoutFolding) {
+  // Near each pole the rings must shrink monotonically: along the dorsal and ventral meridians
+  // the distance from the pole grows with v (a fold would run backwards).
+  const SimulatedCast cast = simulateCast({});
+  const BodySurface body = sweepSurface(curvesOf(cast));
+  for (double u : {0.0, 0.25, 0.5, 0.75}) {
+    const gp_Pnt snout = body.surface->Value(u, 0.0), tail = body.surface->Value(u, 1.0);
+    double previousSnout = 0.0, previousTail = 0.0;
+    for (int i = 1; i <= 200; ++i) {
+      const double dv = 0.02 * i / 200.0;
+      const double fromSnout = body.surface->Value(u, dv).Distance(snout);
+      const double fromTail = body.surface->Value(u, 1.0 - dv).Distance(tail);
+      EXPECT_GT(fromSnout, previousSnout) << "u " << u << " v " << dv;
+      EXPECT_GT(fromTail, previousTail) << "u " << u << " v " << 1 - dv;
+      previousSnout = fromSnout;
+      previousTail = fromTail;
+    }
+  }
+}
