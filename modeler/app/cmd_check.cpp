@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "bodymodel/curve_model.hpp"
+#include "bodymodel/sweep.hpp"
 #include "commands.hpp"
 #include "inputs.hpp"
 
@@ -38,6 +39,19 @@ void runCheck(const InputArguments& args) {
   for (const auto& s : set.sections) worstRms = std::max(worstRms, s.fairRmsMm);
   fmt::print("\n2 rails, {} sections; worst fairing RMS {:.3f} mm (digitizer tolerance {:.3f} mm)\n", set.sections.size(),
              worstRms, recipe.digitizerMm);
+  // The surface the sweep makes of these curves, and how far every digitized point lies from it.
+  SweepOptions sweepOptions;
+  sweepOptions.toleranceMm = recipe.surfaceMm;
+  sweepOptions.maintainHeight = recipe.maintainHeight;
+  const BodySurface body = sweepSurface(set, sweepOptions);
+  fmt::print("\nsurface: {}x{} control points; digitized points to surface RMS {:.3f} mm, max {:.3f} mm ({} points)\n",
+             body.controlPointsAround, body.controlPointsAlong, body.raw.rmsMm, body.raw.maxMm, body.raw.points);
+  fmt::print("{:<16} {:>6} {:>8} {:>8}\n", "curve", "points", "rms mm", "max mm");
+  for (const auto& c : body.raw.curves) fmt::print("{:<16} {:>6} {:>8.3f} {:>8.3f}\n", c.curve, c.points, c.rmsMm, c.maxMm);
+  fmt::print("worst points:\n");
+  for (std::size_t i = 0; i < std::min<std::size_t>(5, body.raw.worst.size()); ++i)
+    fmt::print("  {}: {} is {:.3f} mm from the surface\n", body.raw.worst[i].source.str(), body.raw.worst[i].curve,
+               body.raw.worst[i].distanceMm);
   if (!set.warnings.empty()) {
     fmt::print("\n{} warning(s):\n", set.warnings.size());
     for (const auto& w : set.warnings) fmt::print("  warning: {}\n", w.str());
