@@ -6,5 +6,7 @@ foreach(src ${bench_sources})
   add_executable(${stem} ${src})
   target_link_libraries(${stem} PRIVATE bodymodel::importers bodymodel::exporters bodymodel::modeler
     benchmark::benchmark TKXSBase TKSTEP TKIGES TKSTEPBase TKMesh assimp::assimp OpenMeshCore CGAL::CGAL)
-  target_compile_definitions(${stem} PRIVATE BODYMODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${stem} PRIVATE BODYMODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             BODYMODEL_PROGRAM="$<TARGET_FILE:bodymodel>")
+  add_dependencies(${stem} bodymodel)
 endforeach()
