@@ -15,6 +15,7 @@
 #include "bodymodel/importers/mesh_reader.hpp"
 #include "bodymodel/mesh_validation.hpp"
 #include "commands.hpp"
+#include "validation_json.hpp"
 
 namespace bodymodel::app {
 namespace {
@@ -27,11 +28,6 @@ struct InspectArguments {
 
 const char* yesNo(bool b) { return b ? "yes" : "no"; }
 
-std::string orientation(const MeshValidation& v) {
-  if (!v.consistentlyOriented) return "inconsistent";
-  if (!v.closed) return "consistent (open surface)";
-  return v.orientedOutward ? "outward" : "inward";
-}
 
 void printText(const std::string& file, const MeshValidation& v) {
   fmt::print("{}\n", file);
@@ -42,7 +38,7 @@ void printText(const std::string& file, const MeshValidation& v) {
   fmt::print("  closed              {}\n", yesNo(v.closed));
   fmt::print("  manifold            {} ({} non-manifold edges, {} non-manifold vertices)\n", yesNo(v.manifold),
              v.nonManifoldEdges, v.nonManifoldVertices);
-  fmt::print("  orientation         {}\n", orientation(v));
+  fmt::print("  orientation         {}\n", orientationName(v));
   fmt::print("  degenerate faces    {}\n", v.degenerateFaces);
   fmt::print("  self-intersection   {}\n", v.selfIntersectionsChecked ? yesNo(v.selfIntersecting) : "not checked");
   if (v.volume)
@@ -60,29 +56,7 @@ void printText(const std::string& file, const MeshValidation& v) {
 nlohmann::ordered_json toJson(const std::string& file, const MeshValidation& v) {
   nlohmann::ordered_json j;
   j["path"] = file;
-  j["vertices"] = v.vertices;
-  j["faces"] = v.faces;
-  j["triangle_faces"] = v.triangleFaces;
-  j["quad_faces"] = v.quadFaces;
-  j["triangles"] = v.triangles;
-  j["parts"] = v.parts;
-  j["edges"] = v.edges;
-  j["boundary_edges"] = v.boundaryEdges;
-  j["non_manifold_edges"] = v.nonManifoldEdges;
-  j["non_manifold_vertices"] = v.nonManifoldVertices;
-  j["closed"] = v.closed;
-  j["manifold"] = v.manifold;
-  j["orientation"] = orientation(v);
-  j["consistently_oriented"] = v.consistentlyOriented;
-  j["oriented_outward"] = v.orientedOutward;
-  j["degenerate_faces"] = v.degenerateFaces;
-  j["self_intersecting"] = v.selfIntersectionsChecked ? nlohmann::ordered_json(v.selfIntersecting) : nullptr;
-  j["volume_mm3"] = v.volume ? nlohmann::ordered_json(*v.volume) : nullptr;
-  j["area_mm2"] = v.area;
-  j["bbox_min_mm"] = {v.boxMin.x(), v.boxMin.y(), v.boxMin.z()};
-  j["bbox_max_mm"] = {v.boxMax.x(), v.boxMax.y(), v.boxMax.z()};
-  j["shortest_edge_mm"] = v.shortestEdge;
-  j["longest_edge_mm"] = v.longestEdge;
+  j.update(validationJson(v));
   return j;
 }
 
