@@ -118,3 +118,127 @@ TEST(Sweep, PolesCloseWithoutFolding) {
     }
   }
 }
+
+namespace {
+using bodymodel::testing::makeSpindleSession;
+using bodymodel::testing::SyntheticOptions;
+
+// Half-width of the surface's ring at v: the largest |y| over u.
+double halfWidthAt(const Geom_BSplineSurface& s, double v) {
+  double w = 0;
+  for (int i = 0; i < 256; ++i) w = std::max(w, std::abs(s.Value(i / 256.0, v).Y()));
+  return w;
+}
+double heightAt(const Geom_BSplineSurface& s, double v) { return s.Value(0.0, v).Distance(s.Value(0.5, v)); }
+
+// Scales the y of one section of a spindle session.
+void widenSection(DigitizedSession& s, std::size_t curve, double factor) {
+  for (auto& p : s.curves[curve].points) p.position.y() *= factor;
+}
+}  // namespace
+
+TEST(Sweep, BlendDoesNotOvershootTheNeighbouringSections) {
+  SyntheticOptions so;
+  so.stations = {10, 25, 40, 55, 70, 85};
+  DigitizedSession s = makeSpindleSession(so);
+  widenSection(s, 4, 1.6);  // section 3 (x = 40) much wider than its neighbours
+  const CurveSet curves = buildCurveSet(s);
+  const BodySurface body = sweepSurface(curves);
+  // normalized half-width (half-width / rail spacing) between stations stays within the neighbours'
+  for (std::size_t k = 1; k < body.stations.size(); ++k) {
+    const double a = halfWidthAt(*body.surface, body.stations[k - 1]) / heightAt(*body.surface, body.stations[k - 1]);
+    const double b = halfWidthAt(*body.surface, body.stations[k]) / heightAt(*body.surface, body.stations[k]);
+    for (int q = 1; q < 10; ++q) {
+      const double v = body.stations[k - 1] + (body.stations[k] - body.stations[k - 1]) * q / 10.0;
+      const double w = halfWidthAt(*body.surface, v) / heightAt(*body.surface, v);
+      EXPECT_LE(w, std::max(a, b) + 2e-3) << "v " << v;
+      EXPECT_GE(w, std::min(a, b) - 2e-3) << "v " << v;
+    }
+  }
+  // and the wide section itself is reproduced
+  EXPECT_NEAR(halfWidthAt(*body.surface, body.stations[2]), 1.6 * bodymodel::testing::spindleHalfWidth(40.0), 0.05);
+}
+
+TEST(Sweep, MaintainHeightKeepsTheWidthInMillimetres) {
+  SyntheticOptions so;
+  so.stations = {20, 60};
+  DigitizedSession s = makeSpindleSession(so);
+  const CurveSet curves = buildCurveSet(s);
+  SweepOptions scaled, kept;
+  kept.maintainHeight = true;
+  const BodySurface a = sweepSurface(curves, scaled), b = sweepSurface(curves, kept);
+  const double w20 = bodymodel::testing::spindleHalfWidth(20), w60 = bodymodel::testing::spindleHalfWidth(60);
+  const double vMid = 0.5 * (a.stations[0] + a.stations[1]);
+  const double xMid = a.surface->Value(0.0, vMid).X();
+  // uniform scaling: width follows the rail spacing (the spindle's width is 0.35 of its height)
+  EXPECT_NEAR(halfWidthAt(*a.surface, vMid), bodymodel::testing::spindleHalfWidth(xMid), 0.05);
+  // maintain height: the width in mm blends between the two sections' widths, away from 0.35 h
+  const double bw = halfWidthAt(*b.surface, vMid);
+  EXPECT_GT(bw, std::min(w20, w60) - 0.05);
+  EXPECT_LT(bw, std::max(w20, w60) + 0.05);
+  EXPECT_GT(std::abs(bw - bodymodel::testing::spindleHalfWidth(xMid)), 0.2);
+  // both keep the rails
+  EXPECT_NEAR(heightAt(*a.surface, vMid), heightAt(*b.surface, vMid), 0.01);
+}
+
+TEST(Sweep, RebuildUsesExactlyTheAskedControlPoints) {
+  const CurveSet curves = buildCurveSet(makeSpindleSession());
+  SweepOptions o;
+  o.controlPointsAround = 20;
+  o.controlPointsAlong = 30;
+  const BodySurface body = sweepSurface(curves, o);
+  EXPECT_EQ(body.surface->NbUPoles(), 20);
+  EXPECT_EQ(body.surface->NbVPoles(), 30);
+  EXPECT_EQ(body.controlPointsAround, 20);
+  EXPECT_EQ(body.controlPointsAlong, 30);
+}
+
+TEST(SweepBadInput, AFoldedSectionIsAClearErrorNamingIt) {
+  DigitizedSession s = makeSpindleSession();
+  // trace part of section 3's right side (x = 30) backwards: the loop doubles back on itself
+  auto& ring = s.curves[4].points;
+  std::reverse(ring.begin() + 4, ring.begin() + 10);
+  try {
+    sweepSurface(buildCurveSet(s));
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("synthetic.txt:" + std::to_string(s.curves[4].source.line)), std::string::npos) << what;
+    EXPECT_NE(what.find("folds back on itself"), std::string::npos) << what;
+    EXPECT_NE(what.find("would self-intersect"), std::string::npos) << what;
+  }
+}
+
+TEST(SweepBadInput, CrossingRailsAreAClearError) {
+  SyntheticOptions so;
+  so.stations = {10, 20, 80, 90};
+  DigitizedSession s = makeSpindleSession(so);
+  // between x = 35 and 65 the "ventral" rail rises above the dorsal one
+  for (auto& p : s.curves[1].points) {
+    const double x = p.position.x();
+    if (x > 30 && x < 70) p.position.z() = bodymodel::testing::spindleDorsal(x) + 3.0 * std::sin(M_PI * (x - 30) / 40);
+  }
+  try {
+    sweepSurface(buildCurveSet(s));
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("rails must not cross"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("synthetic.txt:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SweepBadInput, ASeamThatCannotBePlacedIsAClearErrorNamingTheSection) {
+  DigitizedSession s = makeSpindleSession();
+  // section 3's whole right side pushed over to the left: both halves lie left of the rails
+  auto& ring = s.curves[4].points;
+  for (std::size_t i = 1; i < ring.size() / 2; ++i) ring[i].position.y() = -0.3 * std::abs(ring[i].position.y()) - 0.4;
+  try {
+    sweepSurface(buildCurveSet(s));
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("synthetic.txt:" + std::to_string(s.curves[4].source.line)), std::string::npos) << what;
+    EXPECT_TRUE(what.find("cannot place the seam") != std::string::npos ||
+                what.find("does not go once around the body") != std::string::npos) << what;
+  }
+}
