@@ -31,6 +31,8 @@ bodymodel_add_suite(test_importers importers bodymodel::importers
 bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::importers
   TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json
   opencv_core opencv_imgcodecs opencv_imgproc)
+# Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).
+bodymodel_add_suite(test_realdata realdata bodymodel::importers)
 bodymodel_add_suite(test_app app bodymodel::importers bodymodel::exporters nlohmann_json::nlohmann_json)
 
 add_subdirectory(fuzz)
