@@ -13,8 +13,11 @@
 #include <TopoDS_Face.hxx>
 
 #include "../tests/modeler/tess_test_surfaces.hpp"
+#include "bodymodel/curve_model.hpp"
 #include "bodymodel/grid_mesh.hpp"
+#include "bodymodel/importers/digitizer.hpp"
 #include "bodymodel/print_mesh.hpp"
+#include "bodymodel/sweep.hpp"
 
 namespace {
 
@@ -22,7 +25,15 @@ using namespace bodymodel;
 
 constexpr double kLayerMm = 0.0042;  // SLA-50 layer
 
+// The real thing: the surface swept from the shipped A. albifrons sample.
+Handle(Geom_BSplineSurface) sampleSurface() {
+  static const Handle(Geom_BSplineSurface) surface =
+      sweepSurface(buildCurveSet(readDigitizerFile(BODYMODEL_SOURCE_DIR "/samples/albifrons/session.txt"))).surface;
+  return surface;
+}
+
 Handle(Geom_BSplineSurface) surfaceFor(int which) {
+  if (which == 2) return sampleSurface();
   return which == 0 ? test::makeSpheroid(95, 12, 12) : test::makeFittedFish();
 }
 
@@ -122,14 +133,16 @@ void BM_OccIncrementalMesh(benchmark::State& state) {
   report(state, mesh, measure(mesh, state.range(0) == 0));
 }
 
-// range(0): 0 = 190 mm spheroid (12 mm radius), 1 = fitted fish-like surface;
+// range(0): 0 = 190 mm spheroid (12 mm radius), 1 = fitted fish-like surface, 2 = the surface
+// swept from samples/albifrons;
 // range(1): threads; range(2): chord tolerance in nm (4200 = one SLA-50 layer; 1000 gives
 // the ~2·10^5 triangles a real fish needs at one layer).
 BENCHMARK(BM_OurPrintMesh)
+    ->Args({2, 1, 4200})->Args({2, 2, 4200})
     ->Args({0, 1, 4200})->Args({0, 2, 4200})->Args({1, 1, 4200})->Args({1, 2, 4200})
     ->Args({0, 1, 1000})->Args({0, 2, 1000})->Args({1, 1, 1000})->Args({1, 2, 1000})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_OccIncrementalMesh)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_OccIncrementalMesh)->Arg(2)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace
 

@@ -124,10 +124,7 @@ void runBuild(const BuildArguments& a) {
 
   const DigitizedSession session = stages.run("read", [&] { return readSession(recipe); });
   const CurveSet curves = stages.run("curves", [&] { return buildCurveSet(session, curveModelOptions(recipe)); });
-  SweepOptions sweepOptions;
-  sweepOptions.toleranceMm = recipe.surfaceMm;
-  sweepOptions.maintainHeight = recipe.maintainHeight;
-  const BodySurface body = stages.run("sweep", [&] { return sweepSurface(curves, sweepOptions); });
+  const BodySurface body = stages.run("sweep", [&] { return sweepSurface(curves, sweepOptions(recipe)); });
   const BodySolid solid = stages.run("solid", [&] { return makeBodySolid(body.surface); });
   const Mesh low = stages.run("low mesh", [&] { return makeGridMesh(*body.surface, {recipe.low.stations, recipe.low.around}); });
   const Mesh high = stages.run("high mesh", [&] { return makeGridMesh(*body.surface, {recipe.high.stations, recipe.high.around}); });

@@ -40,10 +40,7 @@ void runCheck(const InputArguments& args) {
   fmt::print("\n2 rails, {} sections; worst fairing RMS {:.3f} mm (digitizer tolerance {:.3f} mm)\n", set.sections.size(),
              worstRms, recipe.digitizerMm);
   // The surface the sweep makes of these curves, and how far every digitized point lies from it.
-  SweepOptions sweepOptions;
-  sweepOptions.toleranceMm = recipe.surfaceMm;
-  sweepOptions.maintainHeight = recipe.maintainHeight;
-  const BodySurface body = sweepSurface(set, sweepOptions);
+  const BodySurface body = sweepSurface(set, sweepOptions(recipe));
   fmt::print("\nsurface: {}x{} control points; digitized points to surface RMS {:.3f} mm, max {:.3f} mm ({} points)\n",
              body.controlPointsAround, body.controlPointsAlong, body.raw.rmsMm, body.raw.maxMm, body.raw.points);
   fmt::print("{:<16} {:>6} {:>8} {:>8}\n", "curve", "points", "rms mm", "max mm");

@@ -12,4 +12,11 @@ CurveModelOptions curveModelOptions(const Recipe& recipe) {
   return o;
 }
 
+SweepOptions sweepOptions(const Recipe& recipe) {
+  SweepOptions o;
+  o.toleranceMm = recipe.surfaceMm;
+  o.maintainHeight = recipe.maintainHeight;
+  return o;
+}
+
 }  // namespace bodymodel

@@ -9,6 +9,7 @@
 
 #include "bodymodel/curve.hpp"
 #include "bodymodel/curve_model.hpp"
+#include "bodymodel/sweep.hpp"
 
 namespace bodymodel {
 
@@ -44,7 +45,8 @@ struct Recipe {
   std::vector<std::string> formats = {"obj", "ply", "off", "stl", "3mf", "gltf", "step", "iges"};
 };
 
-// Curve-model options that a recipe sets.
+// Curve-model and sweep options that a recipe sets.
 CurveModelOptions curveModelOptions(const Recipe& recipe);
+SweepOptions sweepOptions(const Recipe& recipe);
 
 }  // namespace bodymodel
