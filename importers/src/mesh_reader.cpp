@@ -1,6 +1,7 @@
 // Mesh reader through assimp (see mesh_reader.hpp for what is kept and what is merged).
 #include "bodymodel/importers/mesh_reader.hpp"
 
+#include <cctype>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -222,7 +223,14 @@ void checkPlyStructure(const std::string& bytes, const std::string& source) {
   }
 }
 
-bool looksLikePly(const std::string& bytes) { return bytes.rfind("ply", 0) == 0; }
+// assimp takes "ply" in any case as the PLY magic (and then hangs on a malformed "Ply"
+// header, found by fuzzing), so the structure check must see every spelling.
+bool looksLikePly(const std::string& bytes) {
+  if (bytes.size() < 3) return false;
+  std::string head = bytes.substr(0, 3);
+  for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return head == "ply";
+}
 
 Mesh toMesh(const aiScene* scene, const Assimp::Importer& importer, const std::string& source) {
   if (scene == nullptr || scene->mRootNode == nullptr) throwImportError(source, importer.GetErrorString());
@@ -243,7 +251,7 @@ Mesh readMesh(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     char head[3] = {};
     in.read(head, 3);
-    if (in.gcount() == 3 && std::string(head, 3) == "ply") {
+    if (in.gcount() == 3 && looksLikePly(std::string(head, 3))) {
       in.seekg(0);
       checkPlyStructure(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), path.string());
     }
