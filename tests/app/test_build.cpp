@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -103,6 +104,22 @@ TEST(BuildCommand, SampleGivesTheContractedMeshesAndFigures) {
     const auto* o = output(m, f);
     ASSERT_TRUE(o) << f;
     EXPECT_EQ(mesh.triangleCount(), (*o)["validation"]["triangles"].get<std::size_t>()) << f;
+  }
+  // admesh, an independent reader, agrees: one part, nothing disconnected or degenerate.
+  if (std::system("command -v admesh > /dev/null 2>&1") == 0) {
+    std::string report;
+    FILE* pipe = popen(("admesh " + (out / "print.stl").string() + " 2>&1").c_str(), "r");
+    char buffer[4096];
+    while (pipe && fgets(buffer, sizeof buffer, pipe)) report += buffer;
+    if (pipe) pclose(pipe);
+    auto figure = [&](const std::string& label) {
+      const auto at = report.find(label);
+      if (at == std::string::npos) return -1L;
+      return std::strtol(report.c_str() + report.find(':', at) + 1, nullptr, 10);
+    };
+    EXPECT_EQ(figure("Number of parts"), 1) << report;
+    EXPECT_EQ(figure("Degenerate facets"), 0) << report;
+    EXPECT_EQ(figure("Total disconnected facets"), 0) << report;
   }
   fs::remove_all(out);
 }
