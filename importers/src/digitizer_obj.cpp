@@ -40,6 +40,13 @@ DigitizedSession readObjPolylines(std::istream& in, const std::string& sourceNam
   detail::LineReader lines(detail::skipByteOrderMark(bytes));
 
   std::vector<DigitizedPoint> vertices;
+  {
+    // One cheap pass to count 'v' lines: growing a vector of a million points by doubling
+    // costs more than parsing them.
+    std::size_t count = bytes.rfind("v ", 0) == 0 ? 1 : 0;
+    for (std::size_t at = bytes.find("\nv"); at != std::string::npos; at = bytes.find("\nv", at + 2)) ++count;
+    vertices.reserve(count);
+  }
   std::vector<PendingCurve> curves;
   std::string currentName;
   std::size_t currentNameLine = 0;
