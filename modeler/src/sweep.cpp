@@ -134,10 +134,10 @@ class RailPair {
     // Faired separately from noisy points, the rails end a little apart; pull their ends
     // together over the first and last few mm, so that the poles are single points and the
     // rings shrink to them without folding.
-    snout_ = 0.5 * (rawDorsal(0.0) + rawVentral(0.0));
-    tail_ = 0.5 * (rawDorsal(1.0) + rawVentral(1.0));
-    dorsalEnds_ = {rawDorsal(0.0) - snout_, rawDorsal(1.0) - tail_};
-    ventralEnds_ = {rawVentral(0.0) - snout_, rawVentral(1.0) - tail_};
+    const Point3 snout = 0.5 * (rawDorsal(0.0) + rawVentral(0.0));
+    const Point3 tail = 0.5 * (rawDorsal(1.0) + rawVentral(1.0));
+    dorsalEnds_ = {rawDorsal(0.0) - snout, rawDorsal(1.0) - tail};
+    ventralEnds_ = {rawVentral(0.0) - snout, rawVentral(1.0) - tail};
     closeLength_ = std::min(0.45, kPoleBlendMm / meanLength());
   }
   // v of each section (without the two ends).
@@ -173,7 +173,6 @@ class RailPair {
   }
   const Geom_BSplineCurve& dorsal_;
   const Geom_BSplineCurve& ventral_;
-  Point3 snout_, tail_;
   std::array<Point3, 2> dorsalEnds_, ventralEnds_;
   double closeLength_ = 0.0;
   ArcLength dorsalLength_, ventralLength_;
