@@ -1,7 +1,14 @@
 // Mesh reader through assimp (see mesh_reader.hpp for what is kept and what is merged).
 #include "bodymodel/importers/mesh_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cctype>
+#include <cstdio>
+#include <cstring>
+#include <functional>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -240,6 +247,97 @@ Mesh toMesh(const aiScene* scene, const Assimp::Importer& importer, const std::s
   return mesh;
 }
 
+// --- zip-based formats in a child process ------------------------------------------------
+// assimp's zip reader (3MF) aborts the whole process on some damaged archives (an internal
+// assertion, found by fuzzing: ZipArchiveIOSystem.cpp, D3MFOpcPackage.cpp) instead of
+// reporting an error. Such files are imported in a forked child that sends the mesh, or
+// the error, back through a pipe; a child that dies becomes one clear input error.
+bool looksLikeZip(const std::string& head) { return head.size() >= 4 && head.compare(0, 4, "PK\x03\x04", 4) == 0; }
+
+template <class T>
+void put(std::string& out, const T& value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+template <class T>
+bool take(const std::string& in, std::size_t& at, T& value) {
+  if (in.size() - at < sizeof value) return false;
+  std::memcpy(static_cast<void*>(&value), in.data() + at, sizeof value);
+  at += sizeof value;
+  return true;
+}
+
+Mesh importInChild(const std::function<Mesh()>& import, const std::string& source) {
+  int fds[2];
+  if (::pipe(fds) != 0) return import();
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return import();
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    // assimp's assertion text would only repeat, less clearly, the error the parent reports
+    if (const int devnull = ::open("/dev/null", O_WRONLY); devnull >= 0) ::dup2(devnull, STDERR_FILENO);
+    std::string out;
+    try {
+      const Mesh mesh = import();
+      out.push_back('M');
+      put(out, static_cast<std::uint64_t>(mesh.vertices.size()));
+      put(out, static_cast<std::uint64_t>(mesh.faces.size()));
+      for (const auto& v : mesh.vertices) put(out, v);
+      for (const auto& f : mesh.faces) put(out, f);
+    } catch (const Error& e) {
+      out.push_back('E');
+      put(out, static_cast<int>(e.kind()));
+      put(out, static_cast<std::uint64_t>(e.where().line));
+      out += e.message();
+    } catch (const std::exception& e) {
+      out.push_back('X');
+      out += e.what();
+    }
+    for (std::size_t at = 0; at < out.size();) {
+      const ssize_t n = ::write(fds[1], out.data() + at, out.size() - at);
+      if (n <= 0) break;
+      at += static_cast<std::size_t>(n);
+    }
+    ::close(fds[1]);
+    ::_exit(0);  // no destructors or exit handlers of the parent's state in the child
+  }
+  ::close(fds[1]);
+  std::string in;
+  char buffer[1 << 16];
+  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;) in.append(buffer, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const bool childFinished = WIFEXITED(status) && WEXITSTATUS(status) == 0 && !in.empty();
+  if (!childFinished)
+    throwInputError(SourceLocation{source, 0, 0}, "the archive is damaged: the reader of its format aborted on it; expected a valid 3MF (zip) file");
+  std::size_t at = 1;
+  if (in[0] == 'E') {
+    int kind = 0;
+    std::uint64_t line = 0;
+    take(in, at, kind);
+    take(in, at, line);
+    throw Error(static_cast<ErrorKind>(kind), in.substr(at), SourceLocation{source, static_cast<std::size_t>(line), 0});
+  }
+  if (in[0] == 'X') throw Error(ErrorKind::Internal, in.substr(1), SourceLocation{source, 0, 0});
+  std::uint64_t vertices = 0, faces = 0;
+  Mesh mesh;
+  bool ok = take(in, at, vertices) && take(in, at, faces) &&
+            in.size() - at == vertices * sizeof(Eigen::Vector3d) + faces * sizeof(Mesh::Face);
+  if (ok) {
+    mesh.vertices.resize(vertices);
+    mesh.faces.resize(faces);
+    for (auto& v : mesh.vertices) take(in, at, v);
+    for (auto& f : mesh.faces) take(in, at, f);
+  }
+  if (!ok) throw Error(ErrorKind::Internal, "the mesh import child sent a malformed reply", SourceLocation{source, 0, 0});
+  return mesh;
+}
+
 }  // namespace
 
 Mesh readMesh(const std::filesystem::path& path) {
@@ -247,27 +345,37 @@ Mesh readMesh(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throwIoError(path.string(), "cannot open the file (no such file)");
   if (std::filesystem::file_size(path, ec) == 0 && !ec)
     throwInputError(SourceLocation{path.string(), 0, 0}, "the file is empty; expected a mesh");
+  bool zip = false;
   {
     std::ifstream in(path, std::ios::binary);
-    char head[3] = {};
-    in.read(head, 3);
-    if (in.gcount() == 3 && looksLikePly(std::string(head, 3))) {
+    char head[4] = {};
+    in.read(head, 4);
+    const std::string start(head, static_cast<std::size_t>(in.gcount()));
+    zip = looksLikeZip(start);
+    if (looksLikePly(start)) {
+      in.clear();
       in.seekg(0);
       checkPlyStructure(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), path.string());
     }
   }
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(path.string(), kImportFlags);
-  return toMesh(scene, importer, path.string());
+  auto import = [&] {
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(path.string(), kImportFlags);
+    return toMesh(scene, importer, path.string());
+  };
+  return zip ? importInChild(import, path.string()) : import();
 }
 
 Mesh readMesh(std::istream& in, const std::string& formatHint, const std::string& sourceName) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.empty()) throwInputError(SourceLocation{sourceName, 0, 0}, "the input is empty; expected a mesh");
   if (looksLikePly(bytes)) checkPlyStructure(bytes, sourceName);
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, formatHint.c_str());
-  return toMesh(scene, importer, sourceName);
+  auto import = [&] {
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, formatHint.c_str());
+    return toMesh(scene, importer, sourceName);
+  };
+  return looksLikeZip(bytes) ? importInChild(import, sourceName) : import();
 }
 
 }  // namespace bodymodel

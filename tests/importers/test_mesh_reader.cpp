@@ -243,3 +243,17 @@ TEST(MeshReader, OutOfRangeIndicesAreRefused) {
 
 }  // namespace
 }  // namespace bodymodel
+
+TEST(MeshReaderDamagedArchive, AssimpAbortingOnADamaged3mfBecomesOneClearError) {
+  // assimp 5.2 aborts the process on this archive (found by fuzzing); the reader imports
+  // zip-based files in a child process and reports the death as an input error.
+  const std::filesystem::path file =
+      std::filesystem::path(BODYMODEL_SOURCE_DIR) / "tests/fuzz/corpus/mesh_reader/crash_3mf_zip_assertion.3mf";
+  try {
+    bodymodel::readMesh(file);
+    FAIL() << "no error";
+  } catch (const bodymodel::Error& e) {
+    EXPECT_EQ(e.kind(), bodymodel::ErrorKind::Input);
+    EXPECT_NE(std::string(e.what()).find(file.string() + ": the archive is damaged"), std::string::npos) << e.what();
+  }
+}
