@@ -1,5 +1,10 @@
 // STEP and IGES curves through OpenCASCADE: every edge becomes a digitized curve sampled about
 // every millimetre of arc length. OCC types stay in this file.
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <BRepAdaptor_Curve.hxx>
 #include <BRep_Tool.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
@@ -241,8 +246,32 @@ DigitizedSession readStepCurves(std::istream& in, const std::string& sourceName,
   });
 }
 
+// OpenCASCADE's IGES parser (igesread, C code) dereferences wild pointers on some damaged
+// files (found by fuzzing) instead of failing. So a forked child parses the file first; only
+// when it survives does this process read it. IGES sessions are small: parsing twice is cheap.
+bool igesParserSurvives(const std::string& path) {
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) return true;  // cannot isolate: read as usual
+  if (pid == 0) {
+    if (const int devnull = ::open("/dev/null", O_WRONLY); devnull >= 0) {
+      ::dup2(devnull, STDOUT_FILENO);
+      ::dup2(devnull, STDERR_FILENO);
+    }
+    IGESControl_Reader reader;
+    reader.ReadFile(path.c_str());
+    ::_exit(0);
+  }
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid) return true;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 namespace detail {
 DigitizedSession readIgesFile(const std::string& path, const std::string& sourceName, const ImportOptions& options) {
+  if (!igesParserSurvives(path))
+    throwInputError(SourceLocation{sourceName, 0, 0},
+                    "the IGES file is damaged: OpenCASCADE's IGES parser crashed on it; expected a valid IGES file with curves");
   return guarded("IGES", sourceName, [&] {
     IGESControl_Reader reader;  // registers the IGES parameters
     // By default the IGES reader splits B-splines at C0/C1 knots (a rational circle comes back

@@ -208,3 +208,18 @@ TEST(CadCurvesErrors, IgesWithoutCurves) {
 
 }  // namespace
 }  // namespace bodymodel
+
+TEST(CadCurvesDamaged, AnIgesFileThatBreaksOpenCascadesParserIsOneClearError) {
+  // OCC 7.6's IGES parser reads out of bounds on this input (found by fuzzing; a segfault
+  // under AddressSanitizer, garbage otherwise); the reader parses IGES in a child process
+  // first, so either way the result is one input error naming the file.
+  const std::filesystem::path file =
+      std::filesystem::path(BODYMODEL_SOURCE_DIR) / "tests/fuzz/corpus/iges/crash_iges_parameter_parser.igs";
+  try {
+    bodymodel::readDigitizerFile(file);
+    FAIL() << "no error";
+  } catch (const bodymodel::Error& e) {
+    EXPECT_EQ(e.kind(), bodymodel::ErrorKind::Input);
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": ", 0), 0u) << e.what();
+  }
+}
