@@ -45,8 +45,10 @@ BodySolid makeBodySolid(const Handle(Geom_BSplineSurface)& surface) {
       throwGeometryError("the body solid fails OpenCASCADE's validity check (BRepCheck_Analyzer)");
   }
   GProp_GProps volume, area;
-  BRepGProp::VolumeProperties(result.solid, volume);
-  BRepGProp::SurfaceProperties(result.solid, area);
+  // adaptive integration to a relative error of 1e-5: the fixed-order default is off by ~0.2 % on
+  // a surface with this many knot spans
+  BRepGProp::VolumeProperties(result.solid, volume, 1e-5);
+  BRepGProp::SurfaceProperties(result.solid, area, 1e-5);
   result.volumeMm3 = volume.Mass();
   result.areaMm2 = area.Mass();
   if (!(result.volumeMm3 > 0.0))

@@ -88,6 +88,11 @@ TEST(BuildCommand, SampleGivesTheContractedMeshesAndFigures) {
   EXPECT_EQ(print["self_intersecting"], false);
   EXPECT_LE(print["max_chord_mm"].get<double>(), 0.0042);
   EXPECT_LE(m["quality"]["rms_mm"].get<double>(), 0.25);
+  // Two independent volumes agree: the B-rep solid's (OpenCASCADE) and the print mesh's (CGAL),
+  // which lies within max_chord of the surface, so within max_chord x area of it.
+  const double solidVolume = m["quality"]["solid"]["volume_mm3"].get<double>();
+  const double meshVolume = print["volume_mm3"].get<double>();
+  EXPECT_NEAR(meshVolume, solidVolume, print["max_chord_mm"].get<double>() * print["area_mm2"].get<double>());
   EXPECT_TRUE(fs::exists(out / "surface.step"));
   EXPECT_TRUE(fs::exists(out / "surface.igs"));
   EXPECT_TRUE(m["timings_ms"].contains("sweep"));

@@ -28,7 +28,7 @@ int countSolids(const TopoDS_Shape& s) {
 }
 double volumeOf(const TopoDS_Shape& s) {
   GProp_GProps g;
-  BRepGProp::VolumeProperties(s, g);
+  BRepGProp::VolumeProperties(s, g, 1e-5);  // adaptive, as makeBodySolid measures it
   return g.Mass();
 }
 }  // namespace
