@@ -65,6 +65,8 @@ struct Case {
   const char* units;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << "seed " << c.seed << ", " << c.sections << " sections, " << c.units; }
+
 class SweepAgainstTruth : public ::testing::TestWithParam<Case> {};
 
 }  // namespace
@@ -95,9 +97,14 @@ TEST_P(SweepAgainstTruth, SurfaceMatchesTheTruthAndTheRawPoints) {
   EXPECT_LE(body.curveMaxMm, 0.05);  // interpolates the faired rails and sections
 }
 
+// Named by their content ("seed1_15sections_mm"), so CTest's discovered names are stable.
 INSTANTIATE_TEST_SUITE_P(Seeds, SweepAgainstTruth,
                          ::testing::Values(Case{1, 15, "mm"}, Case{2, 15, "in"}, Case{3, 5, "mm"}, Case{4, 40, "mm"},
-                                           Case{5, 25, "in"}, Case{6, 10, "mm"}));
+                                           Case{5, 25, "in"}, Case{6, 10, "mm"}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return "seed" + std::to_string(info.param.seed) + "_" + std::to_string(info.param.sections) +
+                                  "sections_" + info.param.units;
+                         });
 
 TEST(Sweep, PolesCloseWithoutFolding) {
   // Near each pole the rings must shrink monotonically: along the dorsal and ventral meridians
