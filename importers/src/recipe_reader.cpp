@@ -65,11 +65,10 @@ class TableReader {
   std::set<std::string> seen_;
 };
 
-const toml::table* subtable(TableReader& parent, const toml::table& root, const std::string& key, const std::string& file) {
+const toml::table* subtable(TableReader& parent, const std::string& key, const std::string& file) {
   const toml::node* n = parent.node(key);
   if (!n) return nullptr;
   if (!n->is_table()) throwInputError(at(file, *n), fmt::format("'{}' must be a table ([{}])", key, key));
-  (void)root;
   return n->as_table();
 }
 
@@ -92,6 +91,13 @@ std::optional<Eigen::Vector3d> parseUpAxis(const std::string& text, const Source
   if (t == "y" || t == "Y") return Eigen::Vector3d(0, sign, 0);
   if (t == "z" || t == "Z") return Eigen::Vector3d(0, 0, sign);
   throwInputError(where, fmt::format("unknown up axis '{}'; expected auto, +x, -x, +y, -y, +z or -z", text));
+}
+
+SnoutEnd parseSnoutEnd(const std::string& text, const SourceLocation& where) {
+  if (text == "auto") return SnoutEnd::Auto;
+  if (text == "rail-start") return SnoutEnd::RailStart;
+  if (text == "rail-end") return SnoutEnd::RailEnd;
+  throwInputError(where, fmt::format("snout end '{}'; expected auto, rail-start or rail-end", text));
 }
 
 GridSize parseGridSize(const std::string& text, const SourceLocation& where) {
@@ -119,7 +125,7 @@ Recipe readRecipe(std::istream& in, const std::string& sourceName, const std::fi
   TableReader top(root, sourceName, "");
   if (auto v = top.get<std::string>("specimen", "a string")) r.specimen = *v;
 
-  if (const toml::table* t = subtable(top, root, "input", sourceName)) {
+  if (const toml::table* t = subtable(top, "input", sourceName)) {
     TableReader input(*t, sourceName, "input.");
     if (const toml::node* files = input.node("files")) {
       const toml::array* list = files->as_array();
@@ -134,15 +140,11 @@ Recipe readRecipe(std::istream& in, const std::string& sourceName, const std::fi
       r.units = *v;
     }
     if (auto v = input.get<std::string>("up", "a string such as \"+z\" or \"auto\"")) r.up = parseUpAxis(*v, input.location("up"));
-    if (auto v = input.get<std::string>("snout", "a string: auto, rail-start or rail-end")) {
-      if (*v == "auto") r.snout = SnoutEnd::Auto;
-      else if (*v == "rail-start") r.snout = SnoutEnd::RailStart;
-      else if (*v == "rail-end") r.snout = SnoutEnd::RailEnd;
-      else throwInputError(input.location("snout"), fmt::format("'input.snout' is '{}'; expected auto, rail-start or rail-end", *v));
-    }
+    if (auto v = input.get<std::string>("snout", "a string: auto, rail-start or rail-end"))
+      r.snout = parseSnoutEnd(*v, input.location("snout"));
     input.rejectUnknown();
   }
-  if (const toml::table* t = subtable(top, root, "roles", sourceName)) {
+  if (const toml::table* t = subtable(top, "roles", sourceName)) {
     for (const auto& [key, value] : *t) {
       const auto* s = value.as_string();
       const std::string role = s ? s->get() : "";
@@ -155,14 +157,14 @@ Recipe readRecipe(std::istream& in, const std::string& sourceName, const std::fi
       r.roles[std::string(key.str())] = parsed;
     }
   }
-  if (const toml::table* t = subtable(top, root, "photos", sourceName)) {
+  if (const toml::table* t = subtable(top, "photos", sourceName)) {
     TableReader photos(*t, sourceName, "photos.");
     if (auto v = photos.get<std::string>("lateral", "a file name")) r.photoLateral = resolve(baseFolder, *v);
     if (auto v = photos.get<std::string>("dorsal", "a file name")) r.photoDorsal = resolve(baseFolder, *v);
     if (auto v = photos.positive("grid_mm")) r.gridMm = *v;
     photos.rejectUnknown();
   }
-  if (const toml::table* t = subtable(top, root, "tolerances", sourceName)) {
+  if (const toml::table* t = subtable(top, "tolerances", sourceName)) {
     TableReader tol(*t, sourceName, "tolerances.");
     if (auto v = tol.positive("digitizer_mm")) r.digitizerMm = *v;
     if (auto v = tol.positive("rail_contact_mm")) r.railContactMm = *v;
@@ -170,12 +172,12 @@ Recipe readRecipe(std::istream& in, const std::string& sourceName, const std::fi
     if (auto v = tol.positive("print_mm")) r.printMm = *v;
     tol.rejectUnknown();
   }
-  if (const toml::table* t = subtable(top, root, "sweep", sourceName)) {
+  if (const toml::table* t = subtable(top, "sweep", sourceName)) {
     TableReader sweep(*t, sourceName, "sweep.");
     if (auto v = sweep.get<bool>("maintain_height", "true or false")) r.maintainHeight = *v;
     sweep.rejectUnknown();
   }
-  if (const toml::table* t = subtable(top, root, "outputs", sourceName)) {
+  if (const toml::table* t = subtable(top, "outputs", sourceName)) {
     TableReader out(*t, sourceName, "outputs.");
     if (auto v = out.get<std::string>("low", "a grid size like \"15x6\"")) r.low = parseGridSize(*v, out.location("low"));
     if (auto v = out.get<std::string>("high", "a grid size like \"70x22\"")) r.high = parseGridSize(*v, out.location("high"));

@@ -98,6 +98,14 @@ std::set<std::string> meshFormats(const Recipe& r) {
   return out;
 }
 
+// Writes a JSON document; a failed write is an io error naming the file (never a silent stub).
+void writeJson(const fs::path& path, const json& document) {
+  std::ofstream out(path);
+  out << document.dump(2) << "\n";
+  out.flush();
+  if (!out) throwIoError(path.string(), "cannot write the file");
+}
+
 fs::path fileFor(const std::string& stem, const std::string& format) {
   if (format == "stl-ascii") return stem + "-ascii.stl";
   return stem + "." + format;
@@ -142,6 +150,11 @@ void runBuild(const BuildArguments& a) {
                                                  "self-intersecting {}, outward {}", printCheck.closed, printCheck.parts,
                                                  printCheck.degenerateFaces, printCheck.selfIntersecting, printCheck.orientedOutward));
 
+  json warnings = json::array();
+  for (const auto& w : curves.warnings) warnings.push_back(w.str());
+  if (recipe.photoLateral || recipe.photoDorsal)
+    warnings.push_back("reference photos are not used yet: the correction stage is not built; the curves are swept as digitized");
+
   OutputFolder folder(a.output);
   const fs::path dir = folder.staging();
   json outputs = json::array();
@@ -184,10 +197,7 @@ void runBuild(const BuildArguments& a) {
     curveList.push_back(curveJson(curves.dorsalRail, false));
     curveList.push_back(curveJson(curves.ventralRail, false));
     for (const auto& s : curves.sections) curveList.push_back(curveJson(s, true));
-    json warnings = json::array();
-    for (const auto& w : curves.warnings) warnings.push_back(w.str());
-    std::ofstream(dir / "curves.json") << json{{"body_length_mm", curves.bodyLengthMm}, {"curves", curveList}, {"warnings", warnings}}.dump(2)
-                                       << "\n";
+    writeJson(dir / "curves.json", json{{"body_length_mm", curves.bodyLengthMm}, {"curves", curveList}, {"warnings", warnings}});
     outputs.push_back({{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", curveList.size()}});
     return 0;
   });
@@ -210,17 +220,9 @@ void runBuild(const BuildArguments& a) {
   manifest["surface"] = {{"control_points", {body.controlPointsAround, body.controlPointsAlong}}, {"stations_v", body.stations}};
   manifest["outputs"] = outputs;
   manifest["quality"] = quality;
-  json warnings = json::array();
-  for (const auto& w : curves.warnings) warnings.push_back(w.str());
-  if (recipe.photoLateral || recipe.photoDorsal)
-    warnings.push_back("reference photos are not used yet: the correction stage is not built; the curves are swept as digitized");
   manifest["warnings"] = warnings;
   manifest["timings_ms"] = stages.timings();
-  {
-    std::ofstream out(dir / "manifest.json");
-    out << manifest.dump(2) << "\n";
-    if (!out) throwIoError((dir / "manifest.json").string(), "cannot write the manifest");
-  }
+  writeJson(dir / "manifest.json", manifest);
   folder.commit();
   if (!a.quiet) {
     fmt::print("{}: {} outputs in {}\n", specimen, outputs.size() + 1, a.output);

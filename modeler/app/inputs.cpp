@@ -43,12 +43,7 @@ Recipe resolveRecipe(const InputArguments& args) {
     recipe.units = *args.units;
   }
   if (args.up) recipe.up = parseUpAxis(*args.up, cli);
-  if (args.snout) {
-    if (*args.snout == "auto") recipe.snout = SnoutEnd::Auto;
-    else if (*args.snout == "rail-start") recipe.snout = SnoutEnd::RailStart;
-    else if (*args.snout == "rail-end") recipe.snout = SnoutEnd::RailEnd;
-    else throwInputError(cli, "--snout must be auto, rail-start or rail-end, found '" + *args.snout + "'");
-  }
+  if (args.snout) recipe.snout = parseSnoutEnd(*args.snout, cli);
   if (args.digitizerMm) recipe.digitizerMm = *args.digitizerMm;
   if (args.railContactMm) recipe.railContactMm = *args.railContactMm;
   if (args.photoLateral) recipe.photoLateral = *args.photoLateral;

@@ -16,6 +16,8 @@ Recipe readRecipeFile(const std::filesystem::path& path);
 
 // "+z", "-y", "x" -> unit axis; "auto" -> empty. Anything else is an input error at `where`.
 std::optional<Eigen::Vector3d> parseUpAxis(const std::string& text, const SourceLocation& where);
+// "auto", "rail-start", "rail-end" -> SnoutEnd; anything else is an input error at `where`.
+SnoutEnd parseSnoutEnd(const std::string& text, const SourceLocation& where);
 // "15x6" -> {15, 6}
 GridSize parseGridSize(const std::string& text, const SourceLocation& where);
 
