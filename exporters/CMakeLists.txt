@@ -4,7 +4,8 @@ add_library(bodymodel_exporters STATIC ${exporter_sources})
 add_library(bodymodel::exporters ALIAS bodymodel_exporters)
 target_include_directories(bodymodel_exporters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bodymodel_exporters
-  PUBLIC bodymodel::modeler
+  PUBLIC bodymodel::modeler nlohmann_json::nlohmann_json
   PRIVATE bodymodel_warnings TKXSBase TKSTEP TKIGES TKSTEPBase TKSTEPAttr TKSTEP209
           assimp::assimp OpenMeshCore opencv_core opencv_imgproc opencv_imgcodecs
-          nlohmann_json::nlohmann_json CGAL::CGAL)
+          CGAL::CGAL)
+target_compile_definitions(bodymodel_exporters PRIVATE BODYMODEL_VERSION="${PROJECT_VERSION}")

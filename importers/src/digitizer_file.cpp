@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "bodymodel/importers/digitizer.hpp"
+#include "bodymodel/units.hpp"
 #include "digitizer_parse.hpp"
 
 namespace bodymodel {
@@ -59,6 +60,18 @@ DigitizedSession readDigitizerFile(const std::filesystem::path& path, const Impo
   std::ifstream in(path, std::ios::binary);
   if (!in) throwIoError(name, "cannot open for reading");
   return reader(in, name, options);
+}
+
+DigitizedSession readSession(const InputOptions& input) {
+  ImportOptions options;
+  options.scaleToMm = unitScaleToMm(input.units);
+  DigitizedSession all;
+  for (const auto& path : input.files) {
+    DigitizedSession one = readDigitizerFile(path, options);
+    for (auto& c : one.curves) all.curves.push_back(std::move(c));
+    for (auto& w : one.warnings) all.warnings.push_back(std::move(w));
+  }
+  return all;
 }
 
 }  // namespace bodymodel

@@ -1,10 +1,11 @@
-// `bodymodel check INPUT...`: reads and validates the inputs, prints what was found.
+// `bodymodel check INPUT...`: reads and validates the inputs, prints what was found: every
+// curve's role, fairing and rail contacts, and how far every digitized point lies from the
+// surface the sweep makes of them.
 #include <fmt/format.h>
 
 #include <cstdio>
 
-#include "bodymodel/curve_model.hpp"
-#include "bodymodel/sweep.hpp"
+#include "bodymodel/pipeline.hpp"
 #include "commands.hpp"
 #include "inputs.hpp"
 
@@ -19,15 +20,13 @@ void printCurve(const FairedCurve& c, bool section) {
              section ? fmt::format("{:.1f}", c.stationMm) : dash);
 }
 
-void runCheck(const InputArguments& args) {
-  const Recipe recipe = resolveRecipe(args);
-  const DigitizedSession session = readSession(recipe);
-  const CurveSet set = buildCurveSet(session, curveModelOptions(recipe));
+void printCurves(const BodyModel& m) {
+  const CurveSet& set = m.curves;
   std::size_t points = 0;
-  for (const auto& c : session.curves) points += c.points.size();
-  if (!recipe.specimen.empty()) fmt::print("specimen: {}\n", recipe.specimen);
-  fmt::print("read {} curves, {} points from {} file(s) in {}; body length {:.1f} mm\n\n", session.curves.size(), points,
-             recipe.inputs.size(), recipe.units, set.bodyLengthMm);
+  for (const auto& c : m.session.curves) points += c.points.size();
+  if (!m.recipe.specimen.empty()) fmt::print("specimen: {}\n", m.recipe.specimen);
+  fmt::print("read {} curves, {} points from {} file(s) in {}; body length {:.1f} mm\n\n", m.session.curves.size(), points,
+             m.recipe.input.files.size(), m.recipe.input.units, set.bodyLengthMm);
   fmt::print("{:<16} {:<13} {:>6} {:>9} {:>9} {:>8} {:>8} {:>9} {:>9} {:>8}\n", "curve", "role", "points", "length", "closure",
              "fair rms", "fair max", "dorsal", "ventral", "station");
   fmt::print("{:<16} {:<13} {:>6} {:>9} {:>9} {:>8} {:>8} {:>9} {:>9} {:>8}\n", "", "", "", "mm", "gap mm", "mm", "mm",
@@ -38,9 +37,10 @@ void runCheck(const InputArguments& args) {
   double worstRms = std::max(set.dorsalRail.fairRmsMm, set.ventralRail.fairRmsMm);
   for (const auto& s : set.sections) worstRms = std::max(worstRms, s.fairRmsMm);
   fmt::print("\n2 rails, {} sections; worst fairing RMS {:.3f} mm (digitizer tolerance {:.3f} mm)\n", set.sections.size(),
-             worstRms, recipe.digitizerMm);
-  // The surface the sweep makes of these curves, and how far every digitized point lies from it.
-  const BodySurface body = sweepSurface(set, sweepOptions(recipe));
+             worstRms, m.recipe.curves.digitizerToleranceMm);
+}
+
+void printDeviation(const BodySurface& body) {
   fmt::print("\nsurface: {}x{} control points; digitized points to surface RMS {:.3f} mm, max {:.3f} mm ({} points)\n",
              body.controlPointsAround, body.controlPointsAlong, body.raw.rmsMm, body.raw.maxMm, body.raw.points);
   fmt::print("{:<16} {:>6} {:>8} {:>8}\n", "curve", "points", "rms mm", "max mm");
@@ -49,9 +49,17 @@ void runCheck(const InputArguments& args) {
   for (std::size_t i = 0; i < std::min<std::size_t>(5, body.raw.worst.size()); ++i)
     fmt::print("  {}: {} is {:.3f} mm from the surface\n", body.raw.worst[i].source.str(), body.raw.worst[i].curve,
                body.raw.worst[i].distanceMm);
-  if (!set.warnings.empty()) {
-    fmt::print("\n{} warning(s):\n", set.warnings.size());
-    for (const auto& w : set.warnings) fmt::print("  warning: {}\n", w.str());
+}
+
+void runCheck(const InputArguments& args) {
+  BuildOptions options;
+  options.stopAfter = BuildStage::Sweep;
+  const BodyModel m = build(resolveRecipe(args), options);
+  printCurves(m);
+  printDeviation(m.surface);
+  if (!m.warnings.empty()) {
+    fmt::print("\n{} warning(s):\n", m.warnings.size());
+    for (const auto& w : m.warnings) fmt::print("  warning: {}\n", w.str());
   }
   std::fflush(stdout);
 }

@@ -15,7 +15,7 @@
 #include "bodymodel/importers/mesh_reader.hpp"
 #include "bodymodel/mesh_validation.hpp"
 #include "commands.hpp"
-#include "validation_json.hpp"
+#include "bodymodel/exporters/validation_json.hpp"
 
 namespace bodymodel::app {
 namespace {

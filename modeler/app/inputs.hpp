@@ -1,35 +1,28 @@
 #pragma once
-// What `check` and `build` share: INPUT... (a recipe or digitizer files), the input options
-// that override the recipe, and reading the session they name.
+// What `check` and `build` share: INPUT... (a recipe or digitizer files) and one
+// command-line option for every option of the recipe table that has a flag, which override
+// the recipe.
 #include <CLI/CLI.hpp>
-#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "bodymodel/curve.hpp"
 #include "bodymodel/recipe.hpp"
+#include "bodymodel/recipe_options.hpp"
 
 namespace bodymodel::app {
 
 struct InputArguments {
-  std::vector<std::string> inputs;       // recipe (.toml) and/or digitizer files
-  std::optional<std::string> units;      // --units
-  std::optional<std::string> up;         // --up
-  std::optional<std::string> snout;      // --snout
-  std::optional<double> digitizerMm;     // --digitizer-mm
-  std::optional<double> railContactMm;   // --rail-contact-mm
-  std::optional<std::string> photoLateral, photoDorsal;
-  std::optional<double> gridMm;
+  std::vector<std::string> inputs;                                // recipe (.toml) and/or digitizer files
+  std::vector<std::pair<const RecipeOption*, CLI::Option*>> options;  // the recipe options on this command
 };
 
-// Adds INPUT... and the input options to a subcommand.
+// Adds INPUT... and the recipe options to a subcommand; each option's help names its
+// recipe key and its default.
 void addInputOptions(CLI::App& command, InputArguments& args);
 
-// The recipe the arguments describe: the .toml among the inputs (at most one), with the other
-// files added as inputs and the options applied on top.
+// The recipe the arguments describe (bodymodel::recipeFromInputs), with the options given on
+// the command line set on top, validated.
 Recipe resolveRecipe(const InputArguments& args);
-
-// Reads every input file of the recipe into one session (mm).
-DigitizedSession readSession(const Recipe& recipe);
 
 }  // namespace bodymodel::app

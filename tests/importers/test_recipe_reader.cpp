@@ -12,9 +12,10 @@ Recipe parse(const std::string& text) {
   std::istringstream in(text);
   return readRecipe(in, "fish.toml", "/data/fish");
 }
+// Reading and validating, as a build does: syntax, types and limits.
 std::string errorOf(const std::string& text) {
   try {
-    parse(text);
+    validate(parse(text));
   } catch (const Error& e) {
     return e.what();
   }
@@ -49,37 +50,37 @@ print_triangles = 100000
 formats = ["stl", "step"]
 )");
   EXPECT_EQ(r.specimen, "A. albifrons cast 3");
-  ASSERT_EQ(r.inputs.size(), 2u);
-  EXPECT_EQ(r.inputs[0], std::filesystem::path("/data/fish/session.txt"));
-  EXPECT_EQ(r.inputs[1], std::filesystem::path("/abs/extra.csv"));
-  EXPECT_EQ(r.units, "in");
-  ASSERT_TRUE(r.up);
-  EXPECT_EQ(*r.up, Eigen::Vector3d(0, -1, 0));
-  EXPECT_EQ(r.snout, SnoutEnd::RailEnd);
-  EXPECT_EQ(r.roles.at("curve 4"), CurveRole::Section);
-  EXPECT_EQ(r.roles.at("top"), CurveRole::DorsalRail);
-  EXPECT_EQ(*r.photoLateral, std::filesystem::path("/data/fish/side.png"));
-  EXPECT_DOUBLE_EQ(r.gridMm, 5.0);
-  EXPECT_DOUBLE_EQ(r.digitizerMm, 0.3);
-  EXPECT_DOUBLE_EQ(r.railContactMm, 1.5);
-  EXPECT_DOUBLE_EQ(r.surfaceMm, 0.02);
-  EXPECT_DOUBLE_EQ(r.printMm, 0.01);
-  EXPECT_TRUE(r.maintainHeight);
+  ASSERT_EQ(r.input.files.size(), 2u);
+  EXPECT_EQ(r.input.files[0], std::filesystem::path("/data/fish/session.txt"));
+  EXPECT_EQ(r.input.files[1], std::filesystem::path("/abs/extra.csv"));
+  EXPECT_EQ(r.input.units, "in");
+  ASSERT_TRUE(r.curves.up);
+  EXPECT_EQ(*r.curves.up, Eigen::Vector3d(0, -1, 0));
+  EXPECT_EQ(r.curves.snout, SnoutEnd::RailEnd);
+  EXPECT_EQ(r.curves.roles.at("curve 4"), CurveRole::Section);
+  EXPECT_EQ(r.curves.roles.at("top"), CurveRole::DorsalRail);
+  EXPECT_EQ(*r.photos.lateral, std::filesystem::path("/data/fish/side.png"));
+  EXPECT_DOUBLE_EQ(r.photos.gridMm, 5.0);
+  EXPECT_DOUBLE_EQ(r.curves.digitizerToleranceMm, 0.3);
+  EXPECT_DOUBLE_EQ(r.curves.railContactMm, 1.5);
+  EXPECT_DOUBLE_EQ(r.sweep.toleranceMm, 0.02);
+  EXPECT_DOUBLE_EQ(r.print.maxChordMm, 0.01);
+  EXPECT_TRUE(r.sweep.maintainHeight);
   EXPECT_EQ(r.low.stations, 10);
   EXPECT_EQ(r.low.around, 4);
   EXPECT_EQ(r.high.stations, 40);
-  EXPECT_EQ(*r.printTriangles, 100000u);
-  EXPECT_EQ(r.formats, (std::vector<std::string>{"stl", "step"}));
+  EXPECT_EQ(*r.print.targetTriangles, 100000u);
+  EXPECT_EQ(r.formats, (OutputFormats{OutputFormat::Stl, OutputFormat::Step}));
 }
 
 TEST(RecipeReader, AnEmptyRecipeKeepsTheDefaults) {
   const Recipe r = parse("");
-  EXPECT_EQ(r.units, "mm");
-  EXPECT_FALSE(r.up);
-  EXPECT_DOUBLE_EQ(r.digitizerMm, 0.2);
-  EXPECT_DOUBLE_EQ(r.railContactMm, 1.0);
-  EXPECT_DOUBLE_EQ(r.surfaceMm, 0.05);
-  EXPECT_DOUBLE_EQ(r.printMm, 0.0042);
+  EXPECT_EQ(r.input.units, "mm");
+  EXPECT_FALSE(r.curves.up);
+  EXPECT_DOUBLE_EQ(r.curves.digitizerToleranceMm, 0.2);
+  EXPECT_DOUBLE_EQ(r.curves.railContactMm, 1.0);
+  EXPECT_DOUBLE_EQ(r.sweep.toleranceMm, 0.05);
+  EXPECT_DOUBLE_EQ(r.print.maxChordMm, 0.0042);
   EXPECT_EQ(r.low.stations * r.low.around, 90);
   EXPECT_EQ(r.high.stations * r.high.around, 1540);
 }

@@ -11,6 +11,7 @@ class Geom_BSplineSurface;  // OpenCASCADE
 namespace bodymodel {
 
 struct PrintMeshOptions {
+  static constexpr std::size_t kMinTargetTriangles = 100;  // fewer cannot close a body with its pole fans
   double maxChordMm = 0.0042;  // largest distance from the mesh to the NURBS, mm (one SLA-50 layer)
   // When set, the chord tolerance is searched instead so that the mesh has this many
   // triangles within 1 %; maxChordMm is then only the starting guess.

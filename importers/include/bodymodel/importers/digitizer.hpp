@@ -12,6 +12,7 @@
 #include <string>
 
 #include "bodymodel/curve.hpp"
+#include "bodymodel/recipe.hpp"
 
 namespace bodymodel {
 
@@ -49,5 +50,9 @@ DigitizedSession readIgesCurves(std::istream& in, const std::string& sourceName,
 // .igs/.iges (case-insensitive). A missing or unreadable file is an Io error naming the path;
 // an unknown extension is an Input error.
 DigitizedSession readDigitizerFile(const std::filesystem::path& path, const ImportOptions& options = {});
+
+// Reads every file of `input` (in input.units, converted to mm) into one session, curves in
+// file order. Errors as readDigitizerFile.
+DigitizedSession readSession(const InputOptions& input);
 
 }  // namespace bodymodel

@@ -1,24 +1,20 @@
 #pragma once
-// Reads a recipe (TOML). Every key is optional; docs/recipe.md lists them with defaults.
-// Unknown keys and wrong types are input errors naming file:line.
+// Reads a recipe (TOML). Every key is optional; the keys are those of the option table
+// (bodymodel/recipe_options.hpp), listed with their defaults in docs/recipe.md, plus
+// [roles] (curve name -> role). Unknown keys and wrong types are input errors naming
+// file:line:column; limits are checked by validate(recipe), which names the same place.
 #include <filesystem>
 #include <istream>
 #include <string>
 
 #include "bodymodel/recipe.hpp"
+#include "bodymodel/recipe_options.hpp"
 
 namespace bodymodel {
 
 // `sourceName` names the recipe in messages; relative input and photo paths are resolved
-// against `baseFolder`.
+// against `baseFolder`. The recipe is not validated yet: command-line options may follow.
 Recipe readRecipe(std::istream& in, const std::string& sourceName, const std::filesystem::path& baseFolder);
 Recipe readRecipeFile(const std::filesystem::path& path);
-
-// "+z", "-y", "x" -> unit axis; "auto" -> empty. Anything else is an input error at `where`.
-std::optional<Eigen::Vector3d> parseUpAxis(const std::string& text, const SourceLocation& where);
-// "auto", "rail-start", "rail-end" -> SnoutEnd; anything else is an input error at `where`.
-SnoutEnd parseSnoutEnd(const std::string& text, const SourceLocation& where);
-// "15x6" -> {15, 6}
-GridSize parseGridSize(const std::string& text, const SourceLocation& where);
 
 }  // namespace bodymodel

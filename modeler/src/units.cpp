@@ -1,4 +1,4 @@
-#include "bodymodel/importers/units.hpp"
+#include "bodymodel/units.hpp"
 
 #include <algorithm>
 #include <cctype>

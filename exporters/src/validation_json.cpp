@@ -1,6 +1,6 @@
-#include "validation_json.hpp"
+#include "bodymodel/exporters/validation_json.hpp"
 
-namespace bodymodel::app {
+namespace bodymodel {
 
 std::string orientationName(const MeshValidation& v) {
   if (!v.consistentlyOriented) return "inconsistent";
@@ -36,4 +36,4 @@ nlohmann::ordered_json validationJson(const MeshValidation& v) {
   return j;
 }
 
-}  // namespace bodymodel::app
+}  // namespace bodymodel

@@ -1,0 +1,35 @@
+#pragma once
+// Writes a body model's outputs into one folder, all or nothing:
+//   low-LxA.* and high-LxA.*   the grid meshes, in every mesh format of the recipe
+//   print.stl / print-ascii.stl / print.3mf   the print mesh
+//   surface.step, surface.igs  the closed solid
+//   curves.json                the faired curves, their figures and the warnings
+//   manifest.json              every output with its counts and validation, the fit, timings
+// Files go to a temporary sibling folder that is renamed into place only when every file was
+// written (OutputFolder), so a failure leaves the destination as it was.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bodymodel/body_model.hpp"
+
+namespace bodymodel {
+
+struct WriteOptions {
+  int threads = 0;  // 0 = what the hardware has; with more than one, the solid's STEP and IGES
+                    // are written beside the meshes (the files do not depend on it)
+};
+
+// Writes every output of `model` (which must have run every stage) into `dir`. Returns the
+// paths written, relative to `dir`, manifest.json last. Throws an Io error naming the file
+// that could not be written.
+std::vector<std::string> writeOutputs(const BodyModel& model, const std::filesystem::path& dir, const WriteOptions& options = {});
+
+// The text of manifest.json for `model` as writeOutputs names its files; `writeMs` is
+// recorded as the "write" stage.
+std::string manifestJson(const BodyModel& model, double writeMs = 0.0);
+
+// The text of curves.json: body length, every curve's figures, the warnings.
+std::string curvesJson(const BodyModel& model);
+
+}  // namespace bodymodel

@@ -1,0 +1,201 @@
+#include "bodymodel/exporters/outputs.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <future>
+#include <nlohmann/json.hpp>
+
+#include "bodymodel/exporters/cad_writers.hpp"
+#include "bodymodel/exporters/mesh_writers.hpp"
+#include "bodymodel/exporters/output_folder.hpp"
+#include "bodymodel/exporters/validation_json.hpp"
+#include "bodymodel/text_file.hpp"
+
+namespace bodymodel {
+namespace {
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+// One file of the output folder: its manifest entry, and how to write it.
+struct PlannedOutput {
+  std::string path;  // relative to the folder
+  json entry;        // as listed in manifest.json
+  bool cad = false;  // written by OpenCASCADE (kept on one thread: its translators share state)
+  std::function<void(const fs::path& file)> write;
+};
+
+std::string fileName(const std::string& stem, OutputFormat format) {
+  if (format == OutputFormat::StlAscii) return stem + "-ascii.stl";
+  return stem + "." + toString(format);
+}
+
+MeshWriteOptions meshOptions(const BodyModel& m, OutputFormat format) {
+  MeshWriteOptions o;
+  o.specimen = m.recipe.specimenName();
+  o.stlBinary = format != OutputFormat::StlAscii;
+  return o;
+}
+
+void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMeshResult& g, const char* name) {
+  const std::string stem = fmt::format("{}-{}x{}", name, g.grid.stations, g.grid.around);
+  for (OutputFormat f : m.recipe.formats) {
+    if (!isMeshFormat(f)) continue;
+    const std::string path = fileName(stem, f);
+    json entry{{"path", path}, {"kind", "grid-mesh"}, {"format", toString(f)}, {"faces", g.validation.faces},
+               {"vertices", g.validation.vertices}, {"grid", {g.grid.stations, g.grid.around}},
+               {"validation", validationJson(g.validation)}};
+    plan.push_back({path, std::move(entry), false, [&m, &g, f](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f)); }});
+  }
+}
+
+void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m) {
+  const MeshValidation& v = m.print.validation;
+  for (OutputFormat f : {OutputFormat::Stl, OutputFormat::StlAscii, OutputFormat::ThreeMf}) {
+    if (!m.recipe.formats.count(f)) continue;
+    const std::string path = fileName("print", f);
+    json entry{{"path", path}, {"kind", "print-mesh"}, {"format", toString(f)}, {"faces", v.faces},
+               {"vertices", v.vertices}, {"validation", validationJson(v)}};
+    plan.push_back({path, std::move(entry), false, [&m, f](const fs::path& file) { writeMesh(m.print.mesh.mesh, file, meshOptions(m, f)); }});
+  }
+}
+
+void planSolid(std::vector<PlannedOutput>& plan, const BodyModel& m) {
+  const CadWriteOptions cad{m.recipe.specimenName()};
+  if (m.recipe.formats.count(OutputFormat::Step))
+    plan.push_back({"surface.step",
+                    json{{"path", "surface.step"}, {"kind", "surface"}, {"format", "step"}, {"volume_mm3", m.solid.volumeMm3}},
+                    true, [&m, cad](const fs::path& file) { writeStep(m.solid.solid, file, cad); }});
+  if (m.recipe.formats.count(OutputFormat::Iges))
+    plan.push_back({"surface.igs",
+                    json{{"path", "surface.igs"}, {"kind", "surface"}, {"format", "iges"}, {"volume_mm3", m.solid.volumeMm3}},
+                    true, [&m, cad](const fs::path& file) { writeIges(m.solid.solid, file, cad); }});
+}
+
+json curveJson(const FairedCurve& c, bool section) {
+  json j{{"name", c.name}, {"role", toString(c.role)}, {"source", c.source.str()}, {"points", c.points.size()},
+         {"length_mm", c.lengthMm}, {"closure_gap_mm", c.closureGapMm}, {"fair_rms_mm", c.fairRmsMm}, {"fair_max_mm", c.fairMaxMm},
+         {"worst_point", c.worstPoint.str()}};
+  if (section) {
+    j["station_x_mm"] = c.stationMm;
+    j["dorsal_gap_mm"] = c.dorsal.traceGapMm;
+    j["ventral_gap_mm"] = c.ventral.traceGapMm;
+  }
+  return j;
+}
+
+json curveList(const CurveSet& curves) {
+  json list = json::array();
+  list.push_back(curveJson(curves.dorsalRail, false));
+  list.push_back(curveJson(curves.ventralRail, false));
+  for (const auto& s : curves.sections) list.push_back(curveJson(s, true));
+  return list;
+}
+
+json warningList(const BodyModel& m) {
+  json list = json::array();
+  for (const auto& w : m.warnings) list.push_back(w.str());
+  return list;
+}
+
+std::vector<PlannedOutput> plan(const BodyModel& m) {
+  std::vector<PlannedOutput> p;
+  planGrid(p, m, m.low, "low");
+  planGrid(p, m, m.high, "high");
+  planPrint(p, m);
+  planSolid(p, m);
+  const std::string curves = curvesJson(m);
+  p.push_back({"curves.json",
+               json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
+               false, [curves](const fs::path& file) { writeTextFile(file, curves); }});
+  return p;
+}
+
+json qualityJson(const BodyModel& m) {
+  const SurfaceDeviation& raw = m.surface.raw;
+  json q;
+  q["rms_mm"] = raw.rmsMm;
+  q["max_mm"] = raw.maxMm;
+  q["points"] = raw.points;
+  q["surface_to_curves_max_mm"] = m.surface.curveMaxMm;
+  q["surface_to_swept_grid_max_mm"] = m.surface.gridFitMaxMm;
+  json curves = json::array();
+  for (const auto& c : raw.curves)
+    curves.push_back({{"curve", c.curve}, {"role", toString(c.role)}, {"points", c.points}, {"rms_mm", c.rmsMm}, {"max_mm", c.maxMm}});
+  q["curves"] = curves;
+  json worst = json::array();
+  for (const auto& w : raw.worst) worst.push_back({{"source", w.source.str()}, {"curve", w.curve}, {"distance_mm", w.distanceMm}});
+  q["worst_points"] = worst;
+  const MeshValidation& v = m.print.validation;
+  q["print"] = {{"max_chord_mm", m.print.mesh.max_chord_mm}, {"tolerance_mm", m.print.mesh.tolerance_mm}, {"watertight", v.closed},
+                {"parts", v.parts}, {"degenerate_faces", v.degenerateFaces}, {"self_intersecting", v.selfIntersecting},
+                {"triangles", v.triangles}, {"volume_mm3", v.volume ? *v.volume : 0.0}, {"area_mm2", v.area}};
+  q["solid"] = {{"volume_mm3", m.solid.volumeMm3}, {"area_mm2", m.solid.areaMm2}};
+  return q;
+}
+
+double roundedMs(double ms) { return std::round(ms * 10) / 10; }
+
+}  // namespace
+
+std::string curvesJson(const BodyModel& m) {
+  const json doc{{"body_length_mm", m.curves.bodyLengthMm}, {"curves", curveList(m.curves)}, {"warnings", warningList(m)}};
+  return doc.dump(2) + "\n";
+}
+
+std::string manifestJson(const BodyModel& m, double writeMs) {
+  json outputs = json::array();
+  for (const auto& o : plan(m)) outputs.push_back(o.entry);
+  json inputs = json::array();
+  for (const auto& p : m.recipe.input.files) inputs.push_back(p.string());
+  json timings = json::object();
+  for (const auto& t : m.timings) timings[t.stage] = roundedMs(t.milliseconds);
+  timings["write"] = roundedMs(writeMs);
+  json manifest;
+  manifest["specimen"] = m.recipe.specimenName();
+  manifest["tool"] = fmt::format("bodymodel {}", BODYMODEL_VERSION);
+  manifest["inputs"] = inputs;
+  manifest["units"] = "mm";
+  manifest["frame"] = "body: origin at the snout tip, +x toward the tail tip, +z dorsal, +y the fish's right";
+  manifest["body_length_mm"] = m.curves.bodyLengthMm;
+  manifest["surface"] = {{"control_points", {m.surface.controlPointsAround, m.surface.controlPointsAlong}},
+                         {"stations_v", m.surface.stations}};
+  manifest["outputs"] = outputs;
+  manifest["quality"] = qualityJson(m);
+  manifest["warnings"] = warningList(m);
+  manifest["timings_ms"] = timings;
+  return manifest.dump(2) + "\n";
+}
+
+std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, const WriteOptions& options) {
+  if (!m.surface.surface || m.solid.solid.IsNull() || m.print.mesh.mesh.faces.empty())
+    throw Error(ErrorKind::Internal, "writeOutputs needs a body model that ran every stage (BuildStage::All)");
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<PlannedOutput> outputs = plan(m);
+  OutputFolder folder(dir);
+  const fs::path staging = folder.staging();
+  auto writeAll = [&](bool cad) {
+    for (const auto& o : outputs)
+      if (o.cad == cad) o.write(staging / o.path);
+  };
+  std::future<void> cadTask = std::async(resolveThreads(options.threads) > 1 ? std::launch::async : std::launch::deferred,
+                                         [&] { writeAll(true); });
+  try {
+    writeAll(false);
+  } catch (...) {
+    cadTask.wait();
+    throw;
+  }
+  cadTask.get();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  writeTextFile(staging / "manifest.json", manifestJson(m, ms));
+  folder.commit();
+  std::vector<std::string> paths;
+  for (const auto& o : outputs) paths.push_back(o.path);
+  paths.push_back("manifest.json");
+  return paths;
+}
+
+}  // namespace bodymodel

@@ -1,0 +1,93 @@
+#pragma once
+// The pipeline from a digitized session to a body model, as one library call:
+//
+//   curves      clean, classify, find the body frame, fair, place sections on the rails
+//   sweep       the two-rail sweep into one B-spline surface, and its fit to every point
+//   solid       the closed B-rep solid (STEP/IGES, volume)          ┐
+//   grid meshes the low and high tracking meshes, validated          ├ run concurrently
+//   print mesh  the watertight mesh under the chord tolerance, validated ┘
+//
+// Reading the files of a recipe is the importers' job; bodymodel::build(recipe) in
+// bodymodel/pipeline.hpp does both. Writing the outputs is the exporters' job
+// (bodymodel/exporters/outputs.hpp). Every stage's result and diagnostics stay in the
+// returned BodyModel, so a tracker or a notebook takes what it needs from it.
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bodymodel/body_solid.hpp"
+#include "bodymodel/curve.hpp"
+#include "bodymodel/curve_model.hpp"
+#include "bodymodel/mesh.hpp"
+#include "bodymodel/mesh_validation.hpp"
+#include "bodymodel/print_mesh.hpp"
+#include "bodymodel/recipe.hpp"
+#include "bodymodel/sweep.hpp"
+
+namespace bodymodel {
+
+// How far a build goes.
+enum class BuildStage {
+  Curves,  // the curve model only
+  Sweep,   // curves and surface, with the fit of every digitized point (what `check` shows)
+  All,     // every stage: solid, grid meshes, print mesh and their validations
+};
+
+struct BuildOptions {
+  int threads = 0;                      // worker threads; 0 = what the hardware has
+  BuildStage stopAfter = BuildStage::All;
+  bool requireValidPrintMesh = true;    // a print mesh that is not closed, outward and free of
+                                        // self-intersections is an error (it would not print)
+};
+
+// Told about each stage as it starts and ends (for progress on a terminal). Calls may come
+// from more than one thread at a time for stages that run concurrently.
+class ProgressSink {
+ public:
+  virtual ~ProgressSink() = default;
+  virtual void stageStarted(std::string_view stage) = 0;
+  virtual void stageFinished(std::string_view stage, double milliseconds) = 0;
+};
+
+struct StageTiming {
+  std::string stage;  // "read", "curves", "sweep", "solid", "low mesh", ...
+  double milliseconds = 0.0;
+};
+
+// A grid mesh with its grid and its validation.
+struct GridMeshResult {
+  GridMeshOptions grid;
+  Mesh mesh;
+  MeshValidation validation;
+};
+
+struct PrintMeshResult {
+  PrintMesh mesh;
+  MeshValidation validation;
+};
+
+struct BodyModel {
+  Recipe recipe;                 // as validated; its options made the model
+  DigitizedSession session;      // the points as read, in mm, digitizer frame
+  CurveSet curves;               // faired rails and sections, body frame
+  BodySurface surface;           // the NURBS surface and its fit to the curves and points
+  BodySolid solid;               // stopAfter == All only
+  GridMeshResult low, high;      // stopAfter == All only
+  PrintMeshResult print;         // stopAfter == All only
+  Warnings warnings;             // every stage's, in stage order
+  std::vector<StageTiming> timings;  // in the order the stages started
+
+  double timing(std::string_view stage) const;  // ms; 0 when the stage did not run
+};
+
+// Runs the stages of the pipeline on a session read with recipe.input (the recipe's
+// options decide everything else). The recipe is validated first. Input and geometry errors
+// name the file:line they come from; nothing is written anywhere.
+BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const BuildOptions& options = {},
+                         ProgressSink* progress = nullptr);
+
+// Threads that `threads` means: itself when positive, else what the hardware has (at least 1).
+int resolveThreads(int threads);
+
+}  // namespace bodymodel

@@ -1,0 +1,125 @@
+#include "bodymodel/body_model.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <future>
+#include <mutex>
+#include <thread>
+
+#include "bodymodel/grid_mesh.hpp"
+
+namespace bodymodel {
+namespace {
+
+// The order stages are listed in, whatever order concurrent ones finish in.
+constexpr std::string_view kStageOrder[] = {"read",          "curves",        "sweep",      "solid",
+                                            "low mesh",      "high mesh",     "print mesh", "validate low",
+                                            "validate high", "validate print"};
+
+std::size_t stageRank(std::string_view stage) {
+  const auto it = std::find(std::begin(kStageOrder), std::end(kStageOrder), stage);
+  return static_cast<std::size_t>(it - std::begin(kStageOrder));
+}
+
+// Times stages and tells the progress sink; safe to use from concurrent stages.
+class StageClock {
+ public:
+  StageClock(std::vector<StageTiming>& timings, ProgressSink* progress) : timings_(timings), progress_(progress) {}
+
+  template <class F>
+  auto run(std::string_view stage, F&& work) {
+    if (progress_) progress_->stageStarted(stage);
+    const auto start = std::chrono::steady_clock::now();
+    auto result = work();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    {
+      const std::lock_guard lock(mutex_);
+      timings_.push_back({std::string(stage), ms});
+    }
+    if (progress_) progress_->stageFinished(stage, ms);
+    return result;
+  }
+
+ private:
+  std::vector<StageTiming>& timings_;
+  ProgressSink* progress_;
+  std::mutex mutex_;
+};
+
+void requirePrintable(const MeshValidation& v) {
+  if (!v.closed || v.parts != 1 || v.degenerateFaces != 0 || v.selfIntersecting || !v.orientedOutward)
+    throw Error(ErrorKind::Internal,
+                fmt::format("the print mesh failed validation: closed {}, parts {}, degenerate faces {}, "
+                            "self-intersecting {}, outward {}",
+                            v.closed, v.parts, v.degenerateFaces, v.selfIntersecting, v.orientedOutward));
+}
+
+GridMeshResult gridMesh(StageClock& clock, const Geom_BSplineSurface& surface, const GridMeshOptions& grid,
+                        std::string_view name) {
+  GridMeshResult r;
+  r.grid = grid;
+  r.mesh = clock.run(fmt::format("{} mesh", name), [&] { return makeGridMesh(surface, grid); });
+  r.validation = clock.run(fmt::format("validate {}", name), [&] { return validateMesh(r.mesh); });
+  return r;
+}
+
+// The solid, the grid meshes and the print mesh depend only on the surface: the solid (OCC)
+// and the grid meshes run beside the print mesh and its self-intersection test, the longest.
+void buildMeshesAndSolid(BodyModel& m, StageClock& clock, int threads, bool requireValidPrint) {
+  const Geom_BSplineSurface& surface = *m.surface.surface;
+  auto side = [&] {
+    m.solid = clock.run("solid", [&] { return makeBodySolid(m.surface.surface); });
+    m.low = gridMesh(clock, surface, m.recipe.low, "low");
+    m.high = gridMesh(clock, surface, m.recipe.high, "high");
+  };
+  std::future<void> sideTask =
+      std::async(threads > 1 ? std::launch::async : std::launch::deferred, side);
+  try {
+    PrintMeshOptions printOptions = m.recipe.print;
+    printOptions.threads = std::max(1, threads - 1);
+    m.print.mesh = clock.run("print mesh", [&] { return makePrintMesh(surface, printOptions); });
+    m.print.validation = clock.run("validate print", [&] { return validateMesh(m.print.mesh.mesh); });
+  } catch (...) {
+    sideTask.wait();  // the side task uses `m`: let it finish before the model goes away
+    throw;
+  }
+  sideTask.get();
+  if (requireValidPrint) requirePrintable(m.print.validation);
+}
+
+}  // namespace
+
+double BodyModel::timing(std::string_view stage) const {
+  for (const auto& t : timings)
+    if (t.stage == stage) return t.milliseconds;
+  return 0.0;
+}
+
+int resolveThreads(int threads) {
+  if (threads > 0) return threads;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const BuildOptions& options, ProgressSink* progress) {
+  validate(recipe);
+  BodyModel m;
+  m.recipe = recipe;
+  m.session = std::move(session);
+  StageClock clock(m.timings, progress);
+  m.curves = clock.run("curves", [&] { return buildCurveSet(m.session, recipe.curves); });
+  m.warnings = m.curves.warnings;
+  if (options.stopAfter != BuildStage::Curves) {
+    m.surface = clock.run("sweep", [&] { return sweepSurface(m.curves, recipe.sweep); });
+    if (options.stopAfter == BuildStage::All)
+      buildMeshesAndSolid(m, clock, resolveThreads(options.threads), options.requireValidPrintMesh);
+  }
+  if (recipe.photos.lateral || recipe.photos.dorsal)
+    m.warnings.push_back({{}, "reference photos are not used yet: the correction stage is not built; the curves are swept as digitized"});
+  std::stable_sort(m.timings.begin(), m.timings.end(),
+                   [](const StageTiming& a, const StageTiming& b) { return stageRank(a.stage) < stageRank(b.stage); });
+  return m;
+}
+
+}  // namespace bodymodel
