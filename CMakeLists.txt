@@ -14,6 +14,7 @@ option(BODYMODEL_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
 # Dependencies: all from Debian 12 packages (scripts/debian-packages.txt).
 # CGAL puts its own FindOpenMesh/FindEigen3 on the module path; ask for CONFIG packages.
+# The installed package finds the libraries' ones again: keep cmake/bodymodelConfig.cmake.in in step.
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(OpenCASCADE CONFIG REQUIRED)
 find_package(CGAL CONFIG REQUIRED)
@@ -24,6 +25,11 @@ find_package(tomlplusplus CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
+include(cmake/BodymodelOpenCascade.cmake)  # bodymodel::opencascade_headers: OCC's include path
+
+# Install rules and the CMake package (docs/install.md); the generated version header.
+include(cmake/BodymodelInstall.cmake)
+include(cmake/BodymodelVersion.cmake)
 
 # Warnings on for our own code only; third-party headers are included as SYSTEM.
 add_library(bodymodel_warnings INTERFACE)
@@ -45,6 +51,7 @@ add_subdirectory(modeler)
 add_subdirectory(importers)
 add_subdirectory(exporters)
 add_subdirectory(modeler/app)
+bodymodel_install_package()
 
 if(BODYMODEL_BUILD_TESTS)
   enable_testing()

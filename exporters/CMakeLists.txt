@@ -2,9 +2,10 @@
 file(GLOB exporter_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(bodymodel_exporters STATIC ${exporter_sources})
 add_library(bodymodel::exporters ALIAS bodymodel_exporters)
-target_include_directories(bodymodel_exporters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(bodymodel_exporters PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(bodymodel_exporters
   PUBLIC bodymodel::modeler
-  PRIVATE bodymodel_warnings TKXSBase TKSTEP TKIGES TKSTEPBase TKSTEPAttr TKSTEP209
+  PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> TKXSBase TKSTEP TKIGES TKSTEPBase TKSTEPAttr TKSTEP209
           assimp::assimp OpenMeshCore opencv_core opencv_imgproc opencv_imgcodecs
           nlohmann_json::nlohmann_json CGAL::CGAL)
+bodymodel_install_library(bodymodel_exporters)

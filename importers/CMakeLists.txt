@@ -2,8 +2,9 @@
 file(GLOB importer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(bodymodel_importers STATIC ${importer_sources})
 add_library(bodymodel::importers ALIAS bodymodel_importers)
-target_include_directories(bodymodel_importers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(bodymodel_importers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(bodymodel_importers
   PUBLIC bodymodel::modeler
-  PRIVATE bodymodel_warnings TKXSBase TKSTEP TKIGES TKSTEPBase TKSTEPAttr TKSTEP209 TKXDESTEP TKXDEIGES
+  PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> TKXSBase TKSTEP TKIGES TKSTEPBase TKSTEPAttr TKSTEP209 TKXDESTEP TKXDEIGES
           assimp::assimp OpenMeshCore opencv_core opencv_imgcodecs opencv_imgproc)
+bodymodel_install_library(bodymodel_importers)

@@ -35,4 +35,21 @@ bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::imp
 bodymodel_add_suite(test_realdata realdata bodymodel::importers)
 bodymodel_add_suite(test_app app bodymodel::importers bodymodel::exporters nlohmann_json::nlohmann_json)
 
+# The installed package from a project outside this tree (tests/install/run_consumer.cmake):
+# installs this build, so it runs after the build, with the build's compiler and launcher.
+# Not in libFuzzer builds: their instrumented libraries need sanitizer flags the package lacks.
+if(NOT BODYMODEL_BUILD_FUZZERS)
+  add_test(NAME install_consumer
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${PROJECT_BINARY_DIR} -DCONFIG=$<CONFIG> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install
+      -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DSESSION=${PROJECT_SOURCE_DIR}/samples/albifrons/session.txt -DVERSION=${PROJECT_VERSION}
+      -DBINDIR=${CMAKE_INSTALL_BINDIR} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+      -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR} -DDOCDIR=${CMAKE_INSTALL_DOCDIR}
+      -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      "-DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+  set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 600)
+endif()
+
 add_subdirectory(fuzz)

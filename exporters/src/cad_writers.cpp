@@ -18,6 +18,7 @@
 #include <mutex>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/version.hpp"
 
 namespace bodymodel {
 namespace {
@@ -25,7 +26,10 @@ namespace {
 // The fixed header date: STEP's ISO 8601 time stamp and IGES's 15-character form.
 constexpr const char* kStepTimeStamp = "2000-01-01T00:00:00";
 constexpr const char* kIgesDate = "20000101.000000";
-constexpr const char* kSystem = "bodymodel (Open CASCADE 7.6)";
+constexpr const char* kIgesSystem = "bodymodel (Open CASCADE 7.6)";
+
+// STEP's originating system and preprocessor: the tool with its version.
+std::string stepSystem() { return std::string("bodymodel ") + versionString() + " (Open CASCADE 7.6)"; }
 
 // Header strings: printable ASCII only (both formats are ASCII files).
 std::string headerText(const std::string& text, const std::string& fallback) {
@@ -87,8 +91,8 @@ void writeStep(const TopoDS_Shape& shape, const std::filesystem::path& path, con
   header.SetTimeStamp(hstring(kStepTimeStamp));
   header.SetAuthorValue(1, hstring("bodymodel"));
   header.SetOrganizationValue(1, hstring(""));
-  header.SetPreprocessorVersion(hstring(kSystem));
-  header.SetOriginatingSystem(hstring(kSystem));
+  header.SetPreprocessorVersion(hstring(stepSystem()));
+  header.SetOriginatingSystem(hstring(stepSystem()));
   header.SetAuthorisation(hstring(""));
   header.SetDescriptionValue(1, hstring("specimen: " + specimen + "; units: mm"));
 
@@ -111,8 +115,8 @@ void writeIges(const TopoDS_Shape& shape, const std::filesystem::path& path, con
   global.SetSendName(hstring(specimen));
   global.SetReceiveName(hstring(specimen));
   global.SetFileName(hstring(headerText(path.filename().string(), "surface.igs")));
-  global.SetSystemId(hstring(kSystem));
-  global.SetInterfaceVersion(hstring(kSystem));
+  global.SetSystemId(hstring(kIgesSystem));
+  global.SetInterfaceVersion(hstring(kIgesSystem));
   global.SetDate(hstring(kIgesDate));
   global.SetLastChangeDate(hstring(kIgesDate));
   global.SetAuthorName(hstring("bodymodel"));

@@ -6,14 +6,17 @@
 #include <Message_PrinterOStream.hxx>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/version.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
   // OpenCASCADE's translators print transfer statistics to stdout; our output is our own.
   Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
   CLI::App app{"bodymodel: digitizer sessions of animal casts to body models"};
+  app.set_version_flag("--version", std::string("bodymodel ") + bodymodel::versionString());
   app.require_subcommand(1);
   bodymodel::app::addCheckCommand(app);
   bodymodel::app::addSimulateCommand(app);

@@ -1,0 +1,11 @@
+# The version header bodymodel/version.hpp, generated from project(bodymodel VERSION X.Y.Z)
+# into the build tree, on the include path of `target` and installed with its headers.
+function(bodymodel_add_version_header target)
+  if(NOT bodymodel_VERSION MATCHES "^[0-9]+\\.[0-9]+\\.[0-9]+$")
+    message(FATAL_ERROR "project(bodymodel VERSION ...) must give X.Y.Z, not '${bodymodel_VERSION}'")
+  endif()
+  set(dir ${PROJECT_BINARY_DIR}/generated)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${dir}/bodymodel/version.hpp @ONLY)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${dir}>)
+  install(FILES ${dir}/bodymodel/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bodymodel)
+endfunction()
