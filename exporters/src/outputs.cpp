@@ -13,6 +13,7 @@
 #include "bodymodel/exporters/output_folder.hpp"
 #include "bodymodel/exporters/validation_json.hpp"
 #include "bodymodel/text_file.hpp"
+#include "bodymodel/version.hpp"
 
 namespace bodymodel {
 namespace {
@@ -155,7 +156,7 @@ std::string manifestJson(const BodyModel& m, double writeMs) {
   timings["write"] = roundedMs(writeMs);
   json manifest;
   manifest["specimen"] = m.recipe.specimenName();
-  manifest["tool"] = fmt::format("bodymodel {}", BODYMODEL_VERSION);
+  manifest["tool"] = fmt::format("bodymodel {}", versionString());
   manifest["inputs"] = inputs;
   manifest["units"] = "mm";
   manifest["frame"] = "body: origin at the snout tip, +x toward the tail tip, +z dorsal, +y the fish's right";
