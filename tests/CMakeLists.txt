@@ -7,7 +7,8 @@ set(BODYMODEL_TEST_DEFINES
   BODYMODEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   BODYMODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BODYMODEL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
-  BODYMODEL_BINARY_PATH="$<TARGET_FILE:bodymodel>")
+  BODYMODEL_BINARY_PATH="$<TARGET_FILE:bodymodel>"
+  BODYMODEL_VERSION="${PROJECT_VERSION}")
 
 function(bodymodel_add_suite name dir)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -28,12 +29,13 @@ bodymodel_add_suite(test_modeler modeler bodymodel::modeler
   TKernel CGAL::CGAL)
 bodymodel_add_suite(test_importers importers bodymodel::importers
   TKXSBase TKSTEP TKIGES TKSTEPBase TKXDESTEP TKXDEIGES)
-bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::importers
+bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::pipeline bodymodel::importers
   TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json
   opencv_core opencv_imgcodecs opencv_imgproc)
+bodymodel_add_suite(test_pipeline pipeline bodymodel::pipeline)
 # Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).
 bodymodel_add_suite(test_realdata realdata bodymodel::importers)
-bodymodel_add_suite(test_app app bodymodel::importers bodymodel::exporters nlohmann_json::nlohmann_json)
+bodymodel_add_suite(test_app app bodymodel::pipeline bodymodel::importers bodymodel::exporters nlohmann_json::nlohmann_json)
 
 # The installed package from a project outside this tree (tests/install/run_consumer.cmake):
 # installs this build, so it runs after the build, with the build's compiler and launcher.

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "bodymodel/importers/mesh_reader.hpp"
+#include "bodymodel/recipe_options.hpp"
 
 namespace fs = std::filesystem;
 
@@ -67,66 +68,73 @@ TEST(CheckCommand, ReportsTwoRailsAndFifteenSectionsOfTheSample) {
   EXPECT_NE(r.out.find("session.txt:"), std::string::npos) << "worst points name file:line\n" << r.out;
 }
 
-TEST(BuildCommand, SampleGivesTheContractedMeshesAndFigures) {
+// The program is the library's pipeline plus its writers (tests/pipeline and
+// tests/exporters/test_outputs check the figures); here: that it runs them and says so.
+TEST(BuildCommand, SampleGivesTheContractedMeshesAndSaysSo) {
   const fs::path out = scratch("build");
-  const ProgramRun r = run("build " + kRecipe + " -o " + out.string() + " --quiet");
+  const ProgramRun r = run("build " + kRecipe + " -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("low 15x6: 90 faces, 86 nodes; high 70x22: 1540 faces, 1520 nodes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("watertight yes, 1 part(s)"), std::string::npos) << r.out;
   nlohmann::json m;
   std::ifstream(out / "manifest.json") >> m;
   const auto* low = output(m, "low-15x6.obj");
-  const auto* high = output(m, "high-70x22.obj");
-  ASSERT_TRUE(low && high);
+  ASSERT_TRUE(low);
   EXPECT_EQ((*low)["faces"], 90);
-  EXPECT_EQ((*low)["vertices"], 86);
-  EXPECT_EQ((*low)["grid"], nlohmann::json({15, 6}));
-  EXPECT_EQ((*high)["faces"], 1540);
-  EXPECT_EQ((*high)["vertices"], 1520);
-  const auto& print = m["quality"]["print"];
-  EXPECT_EQ(print["watertight"], true);
-  EXPECT_EQ(print["parts"], 1);
-  EXPECT_EQ(print["degenerate_faces"], 0);
-  EXPECT_EQ(print["self_intersecting"], false);
-  EXPECT_LE(print["max_chord_mm"].get<double>(), 0.0042);
-  EXPECT_LE(m["quality"]["rms_mm"].get<double>(), 0.25);
-  // Two independent volumes agree: the B-rep solid's (OpenCASCADE) and the print mesh's (CGAL),
-  // which lies within max_chord of the surface, so within max_chord x area of it.
-  const double solidVolume = m["quality"]["solid"]["volume_mm3"].get<double>();
-  const double meshVolume = print["volume_mm3"].get<double>();
-  EXPECT_NEAR(meshVolume, solidVolume, print["max_chord_mm"].get<double>() * print["area_mm2"].get<double>());
+  EXPECT_EQ(m["tool"], std::string("bodymodel ") + BODYMODEL_VERSION);
   EXPECT_TRUE(fs::exists(out / "surface.step"));
-  EXPECT_TRUE(fs::exists(out / "surface.igs"));
-  EXPECT_TRUE(m["timings_ms"].contains("sweep"));
-  // The files re-import (assimp) with the manifest's counts.
-  for (const std::string f : {"low-15x6.obj", "low-15x6.ply", "low-15x6.off", "high-70x22.obj", "high-70x22.ply"}) {
-    const bodymodel::Mesh mesh = bodymodel::readMesh(out / f);
-    const auto* o = output(m, f);
-    ASSERT_TRUE(o) << f;
-    EXPECT_EQ(mesh.faces.size(), (*o)["faces"].get<std::size_t>()) << f;
-    EXPECT_EQ(mesh.vertices.size(), (*o)["vertices"].get<std::size_t>()) << f;
-  }
-  for (const std::string f : {"low-15x6.3mf", "low-15x6.gltf", "high-70x22.3mf", "high-70x22.gltf", "print.stl", "print.3mf"}) {
-    const bodymodel::Mesh mesh = bodymodel::readMesh(out / f);
-    const auto* o = output(m, f);
-    ASSERT_TRUE(o) << f;
-    EXPECT_EQ(mesh.triangleCount(), (*o)["validation"]["triangles"].get<std::size_t>()) << f;
-  }
-  // admesh, an independent reader, agrees: one part, nothing disconnected or degenerate.
-  if (std::system("command -v admesh > /dev/null 2>&1") == 0) {
-    std::string report;
-    FILE* pipe = popen(("admesh " + (out / "print.stl").string() + " 2>&1").c_str(), "r");
-    char buffer[4096];
-    while (pipe && fgets(buffer, sizeof buffer, pipe)) report += buffer;
-    if (pipe) pclose(pipe);
-    auto figure = [&](const std::string& label) {
-      const auto at = report.find(label);
-      if (at == std::string::npos) return -1L;
-      return std::strtol(report.c_str() + report.find(':', at) + 1, nullptr, 10);
-    };
-    EXPECT_EQ(figure("Number of parts"), 1) << report;
-    EXPECT_EQ(figure("Degenerate facets"), 0) << report;
-    EXPECT_EQ(figure("Total disconnected facets"), 0) << report;
-  }
+  EXPECT_EQ(bodymodel::readMesh(out / "low-15x6.ply").faces.size(), 90u);
   fs::remove_all(out);
+}
+
+TEST(Program, VersionComesFromTheProject) {
+  const ProgramRun r = run("--version");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out, std::string("bodymodel ") + BODYMODEL_VERSION + "\n");
+}
+
+// --help is made from the option table: every flag, with its recipe key and the default that
+// the stage's own struct holds.
+TEST(Program, HelpNamesEveryOptionWithItsKeyAndStructDefault) {
+  for (const std::string command : {"build", "check"}) {
+    const ProgramRun r = run(command + " --help");
+    ASSERT_EQ(r.status, 0) << r.out;
+    const bodymodel::Recipe defaults;
+    for (const bodymodel::RecipeOption& o : bodymodel::recipeOptions()) {
+      if (o.flag.empty()) continue;
+      const auto at = r.out.find(std::string(o.flag) + " ");
+      ASSERT_NE(at, std::string::npos) << command << " --help lacks " << o.flag << "\n" << r.out;
+      const std::string line = r.out.substr(at, r.out.find("\n", r.out.find("default:", at)) - at);
+      EXPECT_NE(line.find(std::string("recipe: ") + std::string(o.key)), std::string::npos) << line;
+      EXPECT_NE(line.find("default: " + o.show(defaults).value_or("unset")), std::string::npos) << line;
+    }
+  }
+}
+
+// One validate(): the same limit, the same words, from a recipe file, the command line and code.
+TEST(Program, ALimitIsCheckedAlikeFromRecipeCommandLineAndLibrary) {
+  const fs::path dir = scratch("limits");
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(BODYMODEL_SOURCE_DIR) / "samples/albifrons/session.txt", dir / "session.txt");
+  std::ofstream(dir / "recipe.toml") << "[input]\nfiles = [\"session.txt\"]\n\n[outputs]\nprint_triangles = 50\n";
+  const std::string expected = "must be at least 100, found 50";
+  const ProgramRun fromFile = run("build " + (dir / "recipe.toml").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(fromFile.status, 2);
+  EXPECT_NE(fromFile.out.find("recipe.toml:5:19: 'outputs.print_triangles' " + expected), std::string::npos) << fromFile.out;
+  const ProgramRun fromFlag = run("build " + kRecipe + " --print-triangles 50 -o " + (dir / "out").string());
+  EXPECT_EQ(fromFlag.status, 2);
+  EXPECT_NE(fromFlag.out.find("command line: '--print-triangles' " + expected), std::string::npos) << fromFlag.out;
+  bodymodel::Recipe inCode;
+  inCode.input.files = {dir / "session.txt"};
+  inCode.print.targetTriangles = 50;
+  try {
+    bodymodel::validate(inCode);
+    ADD_FAILURE() << "50 triangles passed";
+  } catch (const bodymodel::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'outputs.print_triangles' " + expected), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
 }
 
 TEST(BuildCommand, SameInputsGiveByteIdenticalGeometryFiles) {

@@ -1,0 +1,148 @@
+// writeOutputs and manifestJson on a model of the shipped sample: every file listed, every
+// file re-imports with the listed counts, and a failure leaves nothing behind.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "bodymodel/exporters/outputs.hpp"
+#include "bodymodel/importers/mesh_reader.hpp"
+#include "bodymodel/pipeline.hpp"
+
+using namespace bodymodel;
+namespace fs = std::filesystem;
+
+namespace {
+
+const BodyModel& sample() {
+  static const BodyModel model = build(recipeFromInputs({fs::path(BODYMODEL_SOURCE_DIR) / "samples/albifrons/recipe.toml"}));
+  return model;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("bodymodel_outputs_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+
+const nlohmann::json* output(const nlohmann::json& manifest, const std::string& path) {
+  for (const auto& o : manifest["outputs"])
+    if (o["path"] == path) return &o;
+  return nullptr;
+}
+
+// admesh's figure after `label`, or -1.
+long admeshFigure(const std::string& report, const std::string& label) {
+  const auto at = report.find(label);
+  if (at == std::string::npos) return -1L;
+  return std::strtol(report.c_str() + report.find(':', at) + 1, nullptr, 10);
+}
+
+}  // namespace
+
+TEST(Outputs, EveryWrittenFileIsListedWithCountsThatReimport) {
+  const fs::path out = scratch("all");
+  const auto paths = writeOutputs(sample(), out);
+  ASSERT_EQ(paths.back(), "manifest.json");
+  nlohmann::json m;
+  std::ifstream(out / "manifest.json") >> m;
+  std::set<std::string> listed;
+  for (const auto& o : m["outputs"]) listed.insert(o["path"].get<std::string>());
+  EXPECT_EQ(listed.size() + 1, paths.size());
+  for (const auto& entry : fs::directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    if (name == "manifest.json" || entry.path().extension() == ".bin") continue;  // .bin: glTF buffers
+    EXPECT_TRUE(listed.count(name)) << name << " written but not in the manifest";
+  }
+  for (const auto& p : listed) EXPECT_TRUE(fs::exists(out / p)) << p;
+  EXPECT_EQ((*output(m, "low-15x6.obj"))["grid"], nlohmann::json({15, 6}));
+  for (const std::string f : {"low-15x6.obj", "low-15x6.ply", "low-15x6.off", "high-70x22.obj", "high-70x22.ply"}) {
+    const Mesh mesh = readMesh(out / f);
+    const auto* o = output(m, f);
+    ASSERT_TRUE(o) << f;
+    EXPECT_EQ(mesh.faces.size(), (*o)["faces"].get<std::size_t>()) << f;
+    EXPECT_EQ(mesh.vertices.size(), (*o)["vertices"].get<std::size_t>()) << f;
+  }
+  for (const std::string f : {"low-15x6.3mf", "low-15x6.gltf", "high-70x22.3mf", "high-70x22.gltf", "print.stl", "print.3mf"}) {
+    const Mesh mesh = readMesh(out / f);
+    const auto* o = output(m, f);
+    ASSERT_TRUE(o) << f;
+    EXPECT_EQ(mesh.triangleCount(), (*o)["validation"]["triangles"].get<std::size_t>()) << f;
+  }
+  EXPECT_EQ(m["quality"]["print"]["watertight"], true);
+  EXPECT_EQ(m["quality"]["solid"]["volume_mm3"].get<double>(), sample().solid.volumeMm3);
+  for (const char* stage : {"read", "curves", "sweep", "print mesh", "write"}) EXPECT_TRUE(m["timings_ms"].contains(stage)) << stage;
+  fs::remove_all(out);
+}
+
+TEST(Outputs, AdmeshReadsThePrintStlAsOnePartWithoutBadFacets) {
+  if (std::system("command -v admesh > /dev/null 2>&1") != 0) GTEST_SKIP() << "admesh is not installed";
+  const fs::path out = scratch("admesh");
+  writeOutputs(sample(), out);
+  std::string report;
+  FILE* pipe = popen(("admesh " + (out / "print.stl").string() + " 2>&1").c_str(), "r");
+  char buffer[4096];
+  while (pipe && fgets(buffer, sizeof buffer, pipe)) report += buffer;
+  if (pipe) pclose(pipe);
+  EXPECT_EQ(admeshFigure(report, "Number of parts"), 1) << report;
+  EXPECT_EQ(admeshFigure(report, "Degenerate facets"), 0) << report;
+  EXPECT_EQ(admeshFigure(report, "Total disconnected facets"), 0) << report;
+  fs::remove_all(out);
+}
+
+TEST(Outputs, FormatsOfTheRecipeDecideTheFiles) {
+  BodyModel m = sample();
+  m.recipe.formats = {OutputFormat::Obj, OutputFormat::StlAscii};
+  const fs::path out = scratch("formats");
+  const auto paths = writeOutputs(m, out);
+  EXPECT_EQ(paths, (std::vector<std::string>{"low-15x6.obj", "low-15x6-ascii.stl", "high-70x22.obj", "high-70x22-ascii.stl",
+                                            "print-ascii.stl", "curves.json", "manifest.json"}));
+  fs::remove_all(out);
+}
+
+TEST(Outputs, SameModelGivesTheSameBytesWhateverTheThreads) {
+  const fs::path a = scratch("one"), b = scratch("two");
+  WriteOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  writeOutputs(sample(), a, one);
+  writeOutputs(sample(), b, two);
+  std::size_t compared = 0;
+  for (const auto& entry : fs::directory_iterator(a)) {
+    const std::string name = entry.path().filename().string();
+    if (name == "manifest.json") continue;  // carries timings
+    std::ifstream fa(entry.path(), std::ios::binary), fb(b / name, std::ios::binary);
+    const std::string sa((std::istreambuf_iterator<char>(fa)), {}), sb((std::istreambuf_iterator<char>(fb)), {});
+    EXPECT_EQ(sa, sb) << name;
+    ++compared;
+  }
+  EXPECT_GE(compared, 17u);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Outputs, AFolderThatCannotBeMadeIsAnIoErrorAndLeavesNothing) {
+  const fs::path blocker = scratch("blocker");
+  std::ofstream(blocker) << "a file, not a folder";
+  try {
+    writeOutputs(sample(), blocker / "out");
+    FAIL() << "wrote below a regular file";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Io);
+  }
+  EXPECT_FALSE(fs::exists(blocker / "out"));
+  fs::remove(blocker);
+}
+
+TEST(Outputs, AModelThatStoppedEarlyIsRefused) {
+  BuildOptions options;
+  options.stopAfter = BuildStage::Sweep;
+  const BodyModel partial = build(sample().recipe, options);
+  const fs::path out = scratch("partial");
+  EXPECT_THROW(writeOutputs(partial, out), Error);
+  EXPECT_FALSE(fs::exists(out));
+}
