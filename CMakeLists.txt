@@ -44,6 +44,7 @@ endif()
 add_subdirectory(modeler)
 add_subdirectory(importers)
 add_subdirectory(exporters)
+add_subdirectory(simulate)
 add_subdirectory(modeler/app)
 
 if(BODYMODEL_BUILD_TESTS)

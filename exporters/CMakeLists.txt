@@ -6,5 +6,5 @@ target_include_directories(bodymodel_exporters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(bodymodel_exporters
   PUBLIC bodymodel::modeler
   PRIVATE bodymodel_warnings TKXSBase TKSTEP TKIGES TKSTEPBase TKSTEPAttr TKSTEP209
-          assimp::assimp OpenMeshCore opencv_core opencv_imgproc opencv_imgcodecs
+          assimp::assimp OpenMeshCore
           nlohmann_json::nlohmann_json CGAL::CGAL)

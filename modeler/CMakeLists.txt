@@ -6,4 +6,4 @@ target_include_directories(bodymodel_modeler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_include_directories(bodymodel_modeler SYSTEM PUBLIC ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(bodymodel_modeler
   PUBLIC Eigen3::Eigen fmt::fmt TKG3d TKG2d TKGeomBase TKGeomAlgo TKMath TKernel TKBRep TKTopAlgo TKPrim TKBO TKShHealing
-  PRIVATE bodymodel_warnings CGAL::CGAL tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE bodymodel_warnings CGAL::CGAL tomlplusplus::tomlplusplus)

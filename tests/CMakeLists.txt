@@ -24,13 +24,13 @@ function(bodymodel_add_suite name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-bodymodel_add_suite(test_modeler modeler bodymodel::modeler
+bodymodel_add_suite(test_modeler modeler bodymodel::modeler bodymodel::simulate
   TKernel CGAL::CGAL)
 bodymodel_add_suite(test_importers importers bodymodel::importers
   TKXSBase TKSTEP TKIGES TKSTEPBase TKXDESTEP TKXDEIGES)
-bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::importers
-  TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json
-  opencv_core opencv_imgcodecs opencv_imgproc)
+bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::importers bodymodel::simulate
+  TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json)
+bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs)
 # Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).
 bodymodel_add_suite(test_realdata realdata bodymodel::importers)
 bodymodel_add_suite(test_app app bodymodel::importers bodymodel::exporters nlohmann_json::nlohmann_json)

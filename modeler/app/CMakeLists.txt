@@ -1,5 +1,5 @@
 # The `bodymodel` command-line program.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(bodymodel ${app_sources})
-target_link_libraries(bodymodel PRIVATE bodymodel::importers bodymodel::exporters bodymodel::modeler
+target_link_libraries(bodymodel PRIVATE bodymodel::importers bodymodel::exporters bodymodel::simulate bodymodel::modeler
   bodymodel_warnings CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-#include "bodymodel/exporters/photo_render.hpp"
+#include "bodymodel/simulate/photo_render.hpp"
 
 #include <algorithm>
 #include <cmath>

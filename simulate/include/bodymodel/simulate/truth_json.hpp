@@ -10,7 +10,7 @@
 
 namespace bodymodel {
 
-// The reference photo's geometry, as returned by the renderer (exporters/photo_render.hpp).
+// The reference photo's geometry, as returned by the renderer (photo_render.hpp).
 struct PhotoTruth {
   std::string file = "photo-lateral.png";
   int width = 0, height = 0;                                  // pixels

@@ -7,8 +7,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "bodymodel/error.hpp"
-#include "bodymodel/exporters/photo_render.hpp"
 #include "bodymodel/simulate/parametric_body.hpp"
+#include "bodymodel/simulate/photo_render.hpp"
 
 using namespace bodymodel;
 
