@@ -98,7 +98,10 @@ std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& fil
   }
   j["session"] = {{"file", files.session}, {"curves", curves}};
   j["truth_mesh"] = {{"file", files.mesh}, {"grid", {files.meshLongitudinal, files.meshAround}},
-                     {"frame", "body frame, mm; DESIGN.md grid mesh numbering"}};
+                     {"frame", "body frame, mm"},
+                     {"numbering", "node 0 the snout pole, then grid[0]-1 rings at v = i/grid[0] snout to tail, each of "
+                                   "grid[1] nodes at u = j/grid[1] from the dorsal rail toward +y, the tail pole last; "
+                                   "triangle fans at the poles, quads between, counter-clockwise seen from outside"}};
   if (photo) {
     j["photo"] = {{"file", photo->file},
                   {"width", photo->width},

@@ -87,7 +87,7 @@ class ParametricBody {
   double xAtV(double v) const;
   double vAtX(double x) const;
 
-  // Dense grid mesh in the DESIGN.md numbering: node 0 the snout pole, L−1 rings at
+  // Dense grid mesh, numbered like the tracking meshes: node 0 the snout pole, L−1 rings at
   // v = i/L (each starting on the dorsal rail, going toward +y, A nodes at u = j/A), the tail
   // pole last; L·A faces (triangle fans at the poles, quads between), counter-clockwise seen
   // from outside. L >= 2, A >= 3.
