@@ -33,6 +33,6 @@ bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::imp
 bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs)
 # Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).
 bodymodel_add_suite(test_realdata realdata bodymodel::importers)
-bodymodel_add_suite(test_app app bodymodel::importers bodymodel::exporters nlohmann_json::nlohmann_json)
+bodymodel_add_suite(test_app app bodymodel::importers bodymodel::exporters bodymodel::simulate nlohmann_json::nlohmann_json)
 
 add_subdirectory(fuzz)
