@@ -51,6 +51,7 @@ add_subdirectory(modeler)
 add_subdirectory(importers)
 add_subdirectory(exporters)
 add_subdirectory(pipeline)
+add_subdirectory(simulate)
 add_subdirectory(modeler/app)
 bodymodel_install_package()
 

@@ -7,5 +7,5 @@ target_compile_features(bodymodel_modeler PUBLIC cxx_std_20)  # also for consume
 bodymodel_add_version_header(bodymodel_modeler)
 target_link_libraries(bodymodel_modeler
   PUBLIC Eigen3::Eigen fmt::fmt bodymodel::opencascade_headers TKG3d TKG2d TKGeomBase TKGeomAlgo TKMath TKernel TKBRep TKTopAlgo TKPrim TKBO TKShHealing
-  PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> CGAL::CGAL tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> CGAL::CGAL)
 bodymodel_install_library(bodymodel_modeler)

@@ -25,17 +25,17 @@ function(bodymodel_add_suite name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-bodymodel_add_suite(test_modeler modeler bodymodel::modeler
+bodymodel_add_suite(test_modeler modeler bodymodel::modeler bodymodel::simulate
   TKernel CGAL::CGAL)
 bodymodel_add_suite(test_importers importers bodymodel::importers
   TKXSBase TKSTEP TKIGES TKSTEPBase TKXDESTEP TKXDEIGES)
-bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::pipeline bodymodel::importers
-  TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json
-  opencv_core opencv_imgcodecs opencv_imgproc)
+bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::pipeline bodymodel::importers bodymodel::simulate
+  TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json)
 bodymodel_add_suite(test_pipeline pipeline bodymodel::pipeline)
+bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs)
 # Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).
 bodymodel_add_suite(test_realdata realdata bodymodel::importers)
-bodymodel_add_suite(test_app app bodymodel::pipeline bodymodel::importers bodymodel::exporters nlohmann_json::nlohmann_json)
+bodymodel_add_suite(test_app app bodymodel::pipeline bodymodel::importers bodymodel::exporters bodymodel::simulate nlohmann_json::nlohmann_json)
 
 # The installed package from a project outside this tree (tests/install/run_consumer.cmake):
 # installs this build, so it runs after the build, with the build's compiler and launcher.
