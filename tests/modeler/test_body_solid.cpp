@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <BRepCheck_Analyzer.hxx>
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Shell.hxx>
@@ -48,4 +50,18 @@ TEST(BodySolid, SweptBodyIsOneValidClosedSolidWithTheTruthVolume) {
   EXPECT_GT(solid.volumeMm3, 0.0);
   // a 0.1 mm RMS surface error over ~13000 mm2 of skin moves the volume by about 1 %
   EXPECT_NEAR(solid.volumeMm3, truthVolume, 0.015 * truthVolume) << "truth " << truthVolume;
+}
+
+// The quadrature on the knot spans is exact for the volume of a polynomial surface: it agrees
+// with OpenCASCADE's adaptive integration run to a tolerance far below the one a build uses.
+TEST(BodySolid, VolumeAndAreaAgreeWithOpenCascadesAdaptiveIntegration) {
+  SimulateOptions o;
+  o.seed = 4;
+  const BodySurface body = sweepSurface(buildCurveSet(simulateCast(o).session));
+  const BodySolid solid = makeBodySolid(body.surface);
+  GProp_GProps volume, area;
+  BRepGProp::VolumeProperties(solid.solid, volume, 1e-8);
+  BRepGProp::SurfaceProperties(solid.solid, area, 1e-8);
+  EXPECT_NEAR(solid.volumeMm3, volume.Mass(), 1e-6 * volume.Mass());
+  EXPECT_NEAR(solid.areaMm2, area.Mass(), 1e-6 * area.Mass());
 }
