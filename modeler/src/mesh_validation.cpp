@@ -189,13 +189,37 @@ bool selfIntersects(const SurfaceMesh& sm) {
   return !pairs.empty();
 }
 
+// True when the stored faces already form a valid polygon mesh of the soup's triangles: all
+// triangles, none dropped, every edge used at most twice and in opposite directions, one
+// fan at every vertex (the figures countEdges and countVertexFans found). CGAL's own test of
+// the soup would find the same, at a third of a validation's time on a print mesh.
+bool storedFacesAreAPolygonMesh(const MeshValidation& out, const TriangleSoup& soup) {
+  return out.quadFaces == 0 && soup.triangles.size() == out.faces && out.manifold && out.consistentlyOriented;
+}
+
+// Orients every part so that the mesh bounds a volume (outer shells outward, cavities
+// inward); the input was oriented outward when no triangle had to be flipped.
+bool orientedOutwardByCgal(const Mesh& mesh, const std::vector<std::array<std::size_t, 3>>& asStored, SurfaceMesh& sm,
+                           MeshValidation& out) {
+  PMP::orient_to_bound_a_volume(sm);
+  out.volume = std::abs(PMP::volume(sm));
+  std::size_t i = 0;
+  for (auto f : sm.faces()) {  // faces come in soup order
+    const auto& t = asStored[i++];
+    const auto point = [&](std::size_t k) { return CgalPoint(mesh.vertices[k].x(), mesh.vertices[k].y(), mesh.vertices[k].z()); };
+    if (!sameOrientation(sm, f, {point(t[0]), point(t[1]), point(t[2])})) return false;
+  }
+  return out.consistentlyOriented;
+}
+
 void analyseWithCgal(const Mesh& mesh, const MeshValidationOptions& options, MeshValidation& out) {
   TriangleSoup soup = triangulatedSoup(mesh);
   if (soup.triangles.empty()) return;
+  const bool polygonMesh = storedFacesAreAPolygonMesh(out, soup);
   const std::vector<std::array<std::size_t, 3>> asStored = soup.triangles;
   // Orient only when needed: orient_polygon_soup also duplicates the points of
   // non-manifold vertices so that the soup becomes a valid polygon mesh.
-  if (!PMP::is_polygon_soup_a_polygon_mesh(soup.triangles)) PMP::orient_polygon_soup(soup.points, soup.triangles);
+  if (!polygonMesh && !PMP::is_polygon_soup_a_polygon_mesh(soup.triangles)) PMP::orient_polygon_soup(soup.points, soup.triangles);
   SurfaceMesh sm;
   PMP::polygon_soup_to_polygon_mesh(soup.points, soup.triangles, sm);
   if (sm.number_of_faces() != asStored.size())
@@ -206,24 +230,13 @@ void analyseWithCgal(const Mesh& mesh, const MeshValidationOptions& options, Mes
   out.area = PMP::area(sm);
   out.closed = out.manifold && out.boundaryEdges == 0 && CGAL::is_closed(sm);
 
-  if (out.closed) {
-    // Orient every part so that the mesh bounds a volume (outer shells outward, cavities
-    // inward); the input was oriented outward when no triangle had to be flipped.
-    PMP::orient_to_bound_a_volume(sm);
-    out.volume = std::abs(PMP::volume(sm));
-    bool allAgree = true;
-    std::size_t i = 0;
-    for (auto f : sm.faces()) {  // faces come in soup order
-      const auto& t = asStored[i++];
-      const std::array<CgalPoint, 3> stored{CgalPoint(mesh.vertices[t[0]].x(), mesh.vertices[t[0]].y(), mesh.vertices[t[0]].z()),
-                                            CgalPoint(mesh.vertices[t[1]].x(), mesh.vertices[t[1]].y(), mesh.vertices[t[1]].z()),
-                                            CgalPoint(mesh.vertices[t[2]].x(), mesh.vertices[t[2]].y(), mesh.vertices[t[2]].z())};
-      if (!sameOrientation(sm, f, stored)) {
-        allAgree = false;
-        break;
-      }
-    }
-    out.orientedOutward = out.consistentlyOriented && allAgree;
+  if (out.closed && out.parts == 1 && out.consistentlyOriented) {
+    // One closed, consistently oriented shell bounds its volume outward exactly when its
+    // signed volume is positive; no nesting of parts to sort out.
+    out.volume = std::abs(out.signedVolume);
+    out.orientedOutward = out.signedVolume > 0;
+  } else if (out.closed) {
+    out.orientedOutward = orientedOutwardByCgal(mesh, asStored, sm, out);
   }
 
   if (options.checkSelfIntersections) {
