@@ -6,5 +6,5 @@ target_include_directories(bodymodel_exporters PUBLIC $<BUILD_INTERFACE:${CMAKE_
 target_link_libraries(bodymodel_exporters
   PUBLIC bodymodel::modeler nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> TKXSBase TKSTEP TKIGES TKSTEPBase TKSTEPAttr TKSTEP209
-          assimp::assimp OpenMeshCore CGAL::CGAL)
+          assimp::assimp OpenMeshCore CGAL::CGAL ZLIB::ZLIB)
 bodymodel_install_library(bodymodel_exporters)

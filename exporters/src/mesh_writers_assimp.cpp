@@ -1,11 +1,9 @@
-// 3MF and glTF 2.0 writers through assimp's Exporter: the Mesh becomes a one-mesh,
+// glTF 2.0 writers through assimp's Exporter: the Mesh becomes a one-mesh,
 // one-node, one-material aiScene of triangles (quads split along the a–c diagonal).
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
 
-#include <cstring>
-#include <fstream>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -70,52 +68,7 @@ void exportToFile(const Mesh& mesh, const std::filesystem::path& path, const cha
   if (!std::filesystem::exists(path)) throwIoError(path.string(), "assimp reported success but wrote no file");
 }
 
-// A zip package stores a modification time and date per entry; assimp's zip writer puts
-// the current time there. Overwrite them (local headers and central directory) with a
-// fixed date, 1980-01-01 00:00, the zip epoch, so the package bytes are reproducible.
-void fixZipTimestamps(const std::filesystem::path& path) {
-  std::string bytes;
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throwIoError(path.string(), "cannot reopen the written 3MF package");
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  auto readU16 = [&](std::size_t at) {
-    return static_cast<unsigned>(static_cast<unsigned char>(bytes[at])) |
-           static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 1])) << 8;
-  };
-  auto readU32 = [&](std::size_t at) { return readU16(at) | readU16(at + 2) << 16; };
-  auto setDosTime = [&](std::size_t at) {  // time (2 bytes) then date (2 bytes)
-    const unsigned char fixed[4] = {0x00, 0x00, 0x21, 0x00};  // 00:00:00, 1980-01-01
-    std::memcpy(&bytes[at], fixed, 4);
-  };
-  // The central directory is found through the end-of-central-directory record.
-  const std::size_t eocd = bytes.rfind(std::string("PK\x05\x06", 4));
-  if (eocd == std::string::npos || eocd + 22 > bytes.size())
-    throw Error(ErrorKind::Internal, "assimp wrote a 3MF package without a zip directory: " + path.string());
-  const unsigned entries = readU16(eocd + 10);
-  std::size_t at = readU32(eocd + 16);
-  for (unsigned e = 0; e < entries; ++e) {
-    if (at + 46 > bytes.size() || readU32(at) != 0x02014b50u)
-      throw Error(ErrorKind::Internal, "unexpected zip directory in the 3MF package: " + path.string());
-    setDosTime(at + 12);
-    const std::size_t local = readU32(at + 42);
-    if (local + 30 > bytes.size() || readU32(local) != 0x04034b50u)
-      throw Error(ErrorKind::Internal, "unexpected zip entry in the 3MF package: " + path.string());
-    setDosTime(local + 10);
-    at += 46 + readU16(at + 28) + readU16(at + 30) + readU16(at + 32);
-  }
-  std::ofstream out = detail::openForWriting(path);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  detail::finishWriting(out, path);
-}
-
 }  // namespace
-
-void write3mf(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {
-  exportToFile(mesh, path, "3mf", options);
-  fixZipTimestamps(path);
-}
 
 void writeGltf(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {
   exportToFile(mesh, path, "gltf2", options);

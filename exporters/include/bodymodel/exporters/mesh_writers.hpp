@@ -1,6 +1,6 @@
 #pragma once
-// Mesh writers: OBJ, PLY, OFF (through OpenMesh), STL (binary and ASCII), 3MF and glTF 2.0
-// (through assimp). Coordinates are written as given, in millimetres. The same mesh and
+// Mesh writers: OBJ, PLY, OFF (through OpenMesh), STL (binary and ASCII), 3MF (zlib) and
+// glTF 2.0 (through assimp). Coordinates are written as given, in millimetres. The same mesh and
 // options always give the same bytes (no timestamps, fixed number formatting).
 //
 // Face handling per format:
@@ -38,8 +38,9 @@ void writeOff(const Mesh& mesh, const std::filesystem::path& path, const MeshWri
 void writeStl(const Mesh& mesh, std::ostream& out, const MeshWriteOptions& options = {});
 void writeStl(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options = {});
 
-// 3MF (a zip package; its entry timestamps are fixed so the bytes are reproducible).
-// assimp writes the package to disk itself, so there is no stream overload.
+// 3MF: a zip package (entry dates fixed at 1980-01-01, so the bytes are reproducible) of
+// one object in millimetres, float32 coordinates written to read back exactly.
+void write3mf(const Mesh& mesh, std::ostream& out, const MeshWriteOptions& options = {});
 void write3mf(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options = {});
 
 // glTF 2.0: .gltf (JSON) with a sibling .bin buffer named after the file; or .glb (one

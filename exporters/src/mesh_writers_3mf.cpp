@@ -1,0 +1,87 @@
+// 3MF: a zip package of three parts — [Content_Types].xml, _rels/.rels and the model
+// 3D/3dmodel.model (one object, one mesh, in millimetres, one build item). Written here
+// rather than through assimp, whose exporter took 0.36 s for the sample's 81,510-triangle
+// print mesh (most of it in its bundled deflate) and kept 6 significant digits (1 µm at
+// 190 mm, a quarter of the print tolerance); this one writes each float32 coordinate with
+// the digits that read it back exactly.
+#include <fmt/format.h>
+
+#include <iterator>
+#include <ostream>
+#include <string>
+
+#include "bodymodel/exporters/mesh_writers.hpp"
+#include "mesh_writers_common.hpp"
+#include "zip_package.hpp"
+
+namespace bodymodel {
+namespace {
+
+constexpr std::string_view kContentTypes =
+    "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    "<Types xmlns=\"http://schemas.openxmlformats.org/package/2006/content-types\">\n"
+    "<Default Extension=\"rels\" ContentType=\"application/vnd.openxmlformats-package.relationships+xml\"/>\n"
+    "<Default Extension=\"model\" ContentType=\"application/vnd.ms-package.3dmanufacturing-3dmodel+xml\"/>\n"
+    "</Types>\n";
+
+constexpr std::string_view kRelationships =
+    "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    "<Relationships xmlns=\"http://schemas.openxmlformats.org/package/2006/relationships\">\n"
+    "<Relationship Target=\"/3D/3dmodel.model\" Id=\"rel0\" "
+    "Type=\"http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel\"/>\n"
+    "</Relationships>\n";
+
+std::string xmlEscaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string modelXml(const Mesh& mesh, const MeshWriteOptions& options) {
+  const auto triangles = detail::splitIntoTriangles(mesh);
+  std::string xml;
+  xml.reserve(mesh.vertices.size() * 60 + triangles.size() * 45 + 1024);
+  auto out = std::back_inserter(xml);
+  fmt::format_to(out,
+                 "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                 "<model unit=\"millimeter\" xml:lang=\"en-US\" "
+                 "xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n"
+                 "<metadata name=\"Title\">{0}</metadata>\n"
+                 "<resources>\n<object id=\"1\" type=\"model\" name=\"{0}\">\n<mesh>\n<vertices>\n",
+                 xmlEscaped(detail::specimenLabel(options)));
+  for (const Eigen::Vector3d& p : mesh.vertices)
+    fmt::format_to(out, "<vertex x=\"{}\" y=\"{}\" z=\"{}\"/>\n", static_cast<float>(p.x()), static_cast<float>(p.y()),
+                   static_cast<float>(p.z()));
+  xml += "</vertices>\n<triangles>\n";
+  for (const auto& t : triangles) fmt::format_to(out, "<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"/>\n", t[0], t[1], t[2]);
+  xml += "</triangles>\n</mesh>\n</object>\n</resources>\n<build>\n<item objectid=\"1\"/>\n</build>\n</model>\n";
+  return xml;
+}
+
+}  // namespace
+
+void write3mf(const Mesh& mesh, std::ostream& out, const MeshWriteOptions& options) {
+  detail::checkMeshIndices(mesh);
+  detail::ZipPackage package;
+  package.add("[Content_Types].xml", kContentTypes);
+  package.add("_rels/.rels", kRelationships);
+  package.add("3D/3dmodel.model", modelXml(mesh, options));
+  const std::string bytes = package.finish();
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw Error(ErrorKind::Io, "writing the 3MF stream failed");
+}
+
+void write3mf(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {
+  detail::writeToPath(path, [&](std::ostream& out) { write3mf(mesh, out, options); });
+}
+
+}  // namespace bodymodel
