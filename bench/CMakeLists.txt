@@ -5,7 +5,8 @@ foreach(src ${bench_sources})
   get_filename_component(stem ${src} NAME_WE)
   add_executable(${stem} ${src})
   target_link_libraries(${stem} PRIVATE bodymodel::importers bodymodel::exporters bodymodel::modeler
-    benchmark::benchmark TKXSBase TKSTEP TKIGES TKSTEPBase TKMesh assimp::assimp OpenMeshCore CGAL::CGAL)
+    benchmark::benchmark TKXSBase TKSTEP TKIGES TKSTEPBase TKMesh TKOffset TKTopAlgo assimp::assimp OpenMeshCore CGAL::CGAL
+    nlohmann_json::nlohmann_json)
   target_compile_definitions(${stem} PRIVATE BODYMODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              BODYMODEL_PROGRAM="$<TARGET_FILE:bodymodel>")
   add_dependencies(${stem} bodymodel)
