@@ -26,6 +26,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)
 include(cmake/BodymodelOpenCascade.cmake)  # bodymodel::opencascade_headers: OCC's include path
 
 # Install rules and the CMake package (docs/install.md); the generated version header.

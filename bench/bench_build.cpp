@@ -1,6 +1,7 @@
 // The whole `bodymodel build` of the shipped sample, as a user runs it (program start,
-// every stage, every file). Targets (issue 4): <= 2 s on a 2-core machine, peak memory
-// <= 300 MB (the `peak_rss_mb` counter: the largest child process so far).
+// every stage, every file). Targets: <= 0.6 s wall on a 2-core machine and at least 5 times
+// faster than the OpenCASCADE route below; peak memory <= 300 MB (the `peak_rss_mb`
+// counter: the largest child process so far).
 //
 // Against it, the route a user would otherwise take with OpenCASCADE alone: a
 // BRepOffsetAPI_ThruSections loft through the same faired sections, closed by the snout and
@@ -45,11 +46,8 @@
 #include <string>
 #include <vector>
 
-#include "bodymodel/curve_model.hpp"
-#include "bodymodel/importers/digitizer.hpp"
-#include "bodymodel/importers/recipe_reader.hpp"
-#include "bodymodel/importers/units.hpp"
-#include "bodymodel/recipe.hpp"
+#include "bodymodel/exporters/outputs.hpp"
+#include "bodymodel/pipeline.hpp"
 
 namespace {
 
@@ -59,7 +57,7 @@ namespace fs = std::filesystem;
 const char* const kRecipe = BODYMODEL_SOURCE_DIR "/samples/albifrons/recipe.toml";
 
 // What the print mesh of our build is held to; the peer meshes at the same chord.
-const double kLayerMm = Recipe{}.printMm;
+const double kLayerMm = PrintMeshOptions{}.maxChordMm;
 constexpr double kAngularDeflectionRad = 0.5;  // BRepMesh's default
 
 // What the closing comparison line needs from each benchmark: wall time per iteration of its
@@ -149,16 +147,26 @@ void BM_BuildSample(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildSample)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
+// The same build through the library, in this process (what a tracker or the Python module
+// pays): bodymodel::build, then writeOutputs. No program start.
+void BM_BuildLibrary(benchmark::State& state) {
+  const fs::path out = fs::temp_directory_path() / "bodymodel_bench_build_library";
+  const Recipe recipe = recipeFromInputs({kRecipe});
+  for (auto _ : state) {
+    const BodyModel model = build(recipe);
+    writeOutputs(model, out);
+    benchmark::DoNotOptimize(model.print.mesh.triangles);
+    fs::remove_all(out);
+  }
+}
+BENCHMARK(BM_BuildLibrary)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
 // The sample's faired curves, as the build makes them (recipe options, recipe units).
 const CurveSet& sampleCurves() {
   static const CurveSet curves = [] {
-    const Recipe recipe = readRecipeFile(kRecipe);
-    ImportOptions import;
-    import.scaleToMm = unitScaleToMm(recipe.units);
-    DigitizedSession session;
-    for (const auto& path : recipe.inputs)
-      for (auto& curve : readDigitizerFile(path, import).curves) session.curves.push_back(std::move(curve));
-    return buildCurveSet(session, curveModelOptions(recipe));
+    BuildOptions options;
+    options.stopAfter = BuildStage::Curves;
+    return build(recipeFromInputs({kRecipe}), options).curves;
   }();
   return curves;
 }

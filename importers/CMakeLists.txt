@@ -6,5 +6,5 @@ target_include_directories(bodymodel_importers PUBLIC $<BUILD_INTERFACE:${CMAKE_
 target_link_libraries(bodymodel_importers
   PUBLIC bodymodel::modeler
   PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> TKXSBase TKSTEP TKIGES TKSTEPBase TKSTEPAttr TKSTEP209 TKXDESTEP TKXDEIGES
-          assimp::assimp OpenMeshCore opencv_core opencv_imgcodecs opencv_imgproc)
+          assimp::assimp OpenMeshCore)
 bodymodel_install_library(bodymodel_importers)

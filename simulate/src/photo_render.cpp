@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <png.h>
+#include <zlib.h>
+
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/text_file.hpp"
 #include "bodymodel/simulate/random.hpp"
 
 namespace bodymodel {
@@ -116,17 +119,37 @@ LateralPhoto renderLateralPhoto(const std::vector<Eigen::Vector2d>& outline, con
   return photo;
 }
 
+// PNG through libpng rather than OpenCV's imgcodecs: imgcodecs brings some 140 shared
+// libraries (GDAL among them) that cost every start of the program 60 ms or more. Level 9
+// with the RLE strategy, as OpenCV's encoder wrote these photos.
 void writePng(const LateralPhoto& photo, const std::filesystem::path& path) {
   if (photo.width <= 0 || photo.height <= 0 || photo.gray.size() != static_cast<std::size_t>(photo.width) * photo.height)
     throwGeometryError("photo has no pixels");
-  const cv::Mat image(photo.height, photo.width, CV_8UC1, const_cast<std::uint8_t*>(photo.gray.data()));
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path.string(), image, {cv::IMWRITE_PNG_COMPRESSION, 9});
-  } catch (const cv::Exception& e) {
-    throwIoError(path.string(), std::string("cannot write PNG: ") + e.what());
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    throw Error(ErrorKind::Internal, "libpng: cannot create a PNG writer");
   }
-  if (!ok) throwIoError(path.string(), "cannot write PNG");
+  std::string bytes;
+  const auto append = [](png_structp p, png_bytep data, png_size_t size) {
+    static_cast<std::string*>(png_get_io_ptr(p))->append(reinterpret_cast<const char*>(data), size);
+  };
+  if (setjmp(png_jmpbuf(png))) {  // libpng reports its errors by longjmp
+    png_destroy_write_struct(&png, &info);
+    throw Error(ErrorKind::Internal, "libpng: cannot encode the photo");
+  }
+  png_set_write_fn(png, &bytes, append, nullptr);
+  png_set_compression_level(png, 9);
+  png_set_compression_strategy(png, Z_RLE);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(photo.width), static_cast<png_uint_32>(photo.height), 8, PNG_COLOR_TYPE_GRAY,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int r = 0; r < photo.height; ++r)
+    png_write_row(png, photo.gray.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(photo.width));
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  writeTextFile(path, bytes);
 }
 
 }  // namespace bodymodel
