@@ -18,6 +18,7 @@
 #include <mutex>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/opencascade_messages.hpp"
 #include "bodymodel/version.hpp"
 
 namespace bodymodel {
@@ -63,6 +64,7 @@ void checkWritten(const std::filesystem::path& path) {
 }  // namespace
 
 void writeStep(const TopoDS_Shape& shape, const std::filesystem::path& path, const CadWriteOptions& options) {
+  silenceOpenCascadeMessages();
   checkShape(shape, path);
   const std::lock_guard<std::mutex> lock(occWriterMutex());
   STEPControl_Controller::Init();
@@ -101,6 +103,7 @@ void writeStep(const TopoDS_Shape& shape, const std::filesystem::path& path, con
 }
 
 void writeIges(const TopoDS_Shape& shape, const std::filesystem::path& path, const CadWriteOptions& options) {
+  silenceOpenCascadeMessages();
   checkShape(shape, path);
   const std::lock_guard<std::mutex> lock(occWriterMutex());
   IGESControl_Controller::Init();

@@ -45,6 +45,7 @@
 #include <unistd.h>
 
 #include "bodymodel/importers/digitizer.hpp"
+#include "bodymodel/opencascade_messages.hpp"
 #include "digitizer_parse.hpp"
 
 namespace bodymodel {
@@ -229,6 +230,7 @@ DigitizedSession guarded(const std::string& format, const std::string& sourceNam
 }  // namespace
 
 DigitizedSession readStepCurves(std::istream& in, const std::string& sourceName, const ImportOptions& options) {
+  silenceOpenCascadeMessages();
   const std::string bytes = detail::readWholeStream(in, sourceName);
   detail::requireNoNulBytes(bytes, sourceName);
   if (detail::trim(bytes).empty())
@@ -269,6 +271,7 @@ bool igesParserSurvives(const std::string& path) {
 
 namespace detail {
 DigitizedSession readIgesFile(const std::string& path, const std::string& sourceName, const ImportOptions& options) {
+  silenceOpenCascadeMessages();
   if (!igesParserSurvives(path))
     throwInputError(SourceLocation{sourceName, 0, 0},
                     "the IGES file is damaged: OpenCASCADE's IGES parser crashed on it; expected a valid IGES file with curves");

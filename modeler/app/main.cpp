@@ -1,20 +1,18 @@
 // The `bodymodel` command-line program. Errors become "error: FILE:LINE: what is wrong"
 // on stderr with exit status 2 (bad input or usage) or 1 (internal).
 #include <CLI/CLI.hpp>
-#include <Message.hxx>
-#include <Message_Messenger.hxx>
-#include <Message_PrinterOStream.hxx>
 #include <cstdio>
 #include <exception>
 #include <string>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/opencascade_messages.hpp"
 #include "bodymodel/version.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
   // OpenCASCADE's translators print transfer statistics to stdout; our output is our own.
-  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+  bodymodel::silenceOpenCascadeMessages();
   CLI::App app{"bodymodel: digitizer sessions of animal casts to body models"};
   app.set_version_flag("--version", std::string("bodymodel ") + bodymodel::versionString());
   app.require_subcommand(1);
