@@ -14,10 +14,11 @@
 #include <StepData_StepModel.hxx>
 #include <TCollection_HAsciiString.hxx>
 
-#include <fstream>
+#include <ostream>
 #include <mutex>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/text_file.hpp"
 
 namespace bodymodel {
 namespace {
@@ -120,12 +121,9 @@ void writeIges(const TopoDS_Shape& shape, const std::filesystem::path& path, con
   writer.Model()->SetGlobalSection(global);
 
   // Write through our own stream so that a failure is ours to report.
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throwIoError(path.string(), "cannot open the file for writing");
-  if (!writer.Write(out)) throwIoError(path.string(), "cannot write the IGES file");
-  out.flush();
-  if (!out) throwIoError(path.string(), "writing the IGES file failed (disk full or no permission?)");
-  out.close();
+  writeFileWith(path, [&](std::ostream& out) {
+    if (!writer.Write(out)) throwIoError(path.string(), "cannot write the IGES file");
+  });
   checkWritten(path);
 }
 

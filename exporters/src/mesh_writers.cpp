@@ -44,19 +44,6 @@ std::vector<std::array<std::uint32_t, 3>> splitIntoTriangles(const Mesh& mesh) {
   return triangles;
 }
 
-std::ofstream openForWriting(const std::filesystem::path& path) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throwIoError(path.string(), "cannot open the file for writing");
-  return out;
-}
-
-void finishWriting(std::ofstream& out, const std::filesystem::path& path) {
-  out.flush();
-  if (!out) throwIoError(path.string(), "writing the file failed (disk full or no permission?)");
-  out.close();
-  if (out.fail()) throwIoError(path.string(), "closing the file failed");
-}
-
 }  // namespace detail
 
 void writeMesh(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {

@@ -12,6 +12,7 @@
 
 #include "bodymodel/error.hpp"
 #include "bodymodel/exporters/mesh_writers.hpp"
+#include "bodymodel/text_file.hpp"
 #include "mesh_writers_common.hpp"
 
 namespace bodymodel {
@@ -105,9 +106,7 @@ void fixZipTimestamps(const std::filesystem::path& path) {
     setDosTime(local + 10);
     at += 46 + readU16(at + 28) + readU16(at + 30) + readU16(at + 32);
   }
-  std::ofstream out = detail::openForWriting(path);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  detail::finishWriting(out, path);
+  writeTextFile(path, bytes);
 }
 
 }  // namespace
@@ -131,7 +130,7 @@ void writeGlb(const Mesh& mesh, std::ostream& out, const MeshWriteOptions& optio
 }
 
 void writeGlb(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {
-  detail::writeToPath(path, [&](std::ostream& out) { writeGlb(mesh, out, options); });
+  writeFileWith(path, [&](std::ostream& out) { writeGlb(mesh, out, options); });
 }
 
 }  // namespace bodymodel

@@ -2,8 +2,6 @@
 // Helpers shared by the mesh writers (private to the exporters layer).
 #include <array>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -23,24 +21,5 @@ std::string specimenLabel(const MeshWriteOptions& options);
 
 // Triangles of the mesh, quads (a, b, c, d) split into (a, b, c) and (a, c, d).
 std::vector<std::array<std::uint32_t, 3>> splitIntoTriangles(const Mesh& mesh);
-
-// Opens path for writing (binary mode) or throws an Io error naming it.
-std::ofstream openForWriting(const std::filesystem::path& path);
-// Flushes and closes the file; throws an Io error naming it when anything failed.
-void finishWriting(std::ofstream& out, const std::filesystem::path& path);
-
-// Opens path, runs writer(std::ostream&) on it and closes it; an Io error raised by the
-// stream writer is re-raised naming the path.
-template <class StreamWriter>
-void writeToPath(const std::filesystem::path& path, StreamWriter&& writer) {
-  std::ofstream out = openForWriting(path);
-  try {
-    writer(out);
-  } catch (const Error& e) {
-    if (e.kind() == ErrorKind::Io && e.where().empty()) throwIoError(path.string(), e.message());
-    throw;
-  }
-  finishWriting(out, path);
-}
 
 }  // namespace bodymodel::detail

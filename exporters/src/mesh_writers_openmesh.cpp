@@ -9,6 +9,7 @@
 
 #include "bodymodel/error.hpp"
 #include "bodymodel/exporters/mesh_writers.hpp"
+#include "bodymodel/text_file.hpp"
 #include "mesh_writers_common.hpp"
 
 namespace bodymodel {
@@ -95,13 +96,13 @@ void writeOff(const Mesh& mesh, std::ostream& out, const MeshWriteOptions& optio
 }
 
 void writeObj(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {
-  detail::writeToPath(path, [&](std::ostream& out) { writeObj(mesh, out, options); });
+  writeFileWith(path, [&](std::ostream& out) { writeObj(mesh, out, options); });
 }
 void writePly(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {
-  detail::writeToPath(path, [&](std::ostream& out) { writePly(mesh, out, options); });
+  writeFileWith(path, [&](std::ostream& out) { writePly(mesh, out, options); });
 }
 void writeOff(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {
-  detail::writeToPath(path, [&](std::ostream& out) { writeOff(mesh, out, options); });
+  writeFileWith(path, [&](std::ostream& out) { writeOff(mesh, out, options); });
 }
 
 }  // namespace bodymodel

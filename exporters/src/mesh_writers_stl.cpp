@@ -12,6 +12,7 @@
 
 #include "bodymodel/error.hpp"
 #include "bodymodel/exporters/mesh_writers.hpp"
+#include "bodymodel/text_file.hpp"
 #include "mesh_writers_common.hpp"
 
 namespace bodymodel {
@@ -93,7 +94,7 @@ void writeStl(const Mesh& mesh, std::ostream& out, const MeshWriteOptions& optio
 }
 
 void writeStl(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {
-  detail::writeToPath(path, [&](std::ostream& out) { writeStl(mesh, out, options); });
+  writeFileWith(path, [&](std::ostream& out) { writeStl(mesh, out, options); });
 }
 
 }  // namespace bodymodel

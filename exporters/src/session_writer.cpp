@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
 #include <ostream>
 #include <sstream>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/text_file.hpp"
 
 namespace bodymodel {
 namespace {
@@ -41,11 +41,7 @@ void writeMicroScribeText(const DigitizedSession& session, std::ostream& out, co
 
 void writeMicroScribeText(const DigitizedSession& session, const std::filesystem::path& path,
                           const SessionTextOptions& options) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throwIoError(path.string(), "cannot open for writing");
-  writeMicroScribeText(session, out, options);
-  out.flush();
-  if (!out) throwIoError(path.string(), "write failed");
+  writeTextFile(path, microScribeText(session, options));  // formatted first: no partial file on an input error
 }
 
 std::string microScribeText(const DigitizedSession& session, const SessionTextOptions& options) {

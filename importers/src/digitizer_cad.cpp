@@ -1,10 +1,5 @@
 // STEP and IGES curves through OpenCASCADE: every edge becomes a digitized curve sampled about
 // every millimetre of arc length. OCC types stay in this file.
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdio>
 #include <BRepAdaptor_Curve.hxx>
 #include <BRep_Tool.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
@@ -36,7 +31,6 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -45,6 +39,8 @@
 #include <unistd.h>
 
 #include "bodymodel/importers/digitizer.hpp"
+#include "bodymodel/text_file.hpp"
+#include "child_guard.hpp"
 #include "digitizer_parse.hpp"
 
 namespace bodymodel {
@@ -226,52 +222,28 @@ DigitizedSession guarded(const std::string& format, const std::string& sourceNam
   }
 }
 
-}  // namespace
+// OpenCASCADE's STEP and IGES readers dereference null or wild pointers on some damaged
+// files (found by fuzzing) instead of failing. So a forked child reads the file first; only
+// when it survives does this process read it, and the result and any error are this
+// process's own. Digitizer sessions are small: reading twice is cheap.
+detail::ChildRead childRead(const std::string& format, const std::string& sourceName) {
+  return {sourceName, "OpenCASCADE's " + format + " reader", "a valid " + format + " file with curves"};
+}
 
-DigitizedSession readStepCurves(std::istream& in, const std::string& sourceName, const ImportOptions& options) {
-  const std::string bytes = detail::readWholeStream(in, sourceName);
-  detail::requireNoNulBytes(bytes, sourceName);
-  if (detail::trim(bytes).empty())
-    throwInputError(SourceLocation{sourceName, 1, 0}, "no curves (empty file); expected a STEP (ISO 10303-21) file");
+DigitizedSession readStepText(const std::string& bytes, const std::string& sourceName, const ImportOptions& options) {
   return guarded("STEP", sourceName, [&] {
     STEPControl_Reader reader;
     std::istringstream text(bytes);
-    const std::string_view stepText = bytes;
     if (reader.ReadStream(sourceName.c_str(), text) != IFSelect_RetDone)
       throwInputError(SourceLocation{sourceName, 0, 0},
                       "not a readable STEP file; expected an ISO 10303-21 file with curves");
-    requireCleanModel(reader, stepText, "STEP", sourceName);
+    requireCleanModel(reader, bytes, "STEP", sourceName);
     reader.TransferRoots();
     return curvesOf(reader, reader.OneShape(), "STEP", sourceName, options);
   });
 }
 
-// OpenCASCADE's IGES parser (igesread, C code) dereferences wild pointers on some damaged
-// files (found by fuzzing) instead of failing. So a forked child parses the file first; only
-// when it survives does this process read it. IGES sessions are small: parsing twice is cheap.
-bool igesParserSurvives(const std::string& path) {
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) return true;  // cannot isolate: read as usual
-  if (pid == 0) {
-    if (const int devnull = ::open("/dev/null", O_WRONLY); devnull >= 0) {
-      ::dup2(devnull, STDOUT_FILENO);
-      ::dup2(devnull, STDERR_FILENO);
-    }
-    IGESControl_Reader reader;
-    reader.ReadFile(path.c_str());
-    ::_exit(0);
-  }
-  int status = 0;
-  if (::waitpid(pid, &status, 0) != pid) return true;
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
-
-namespace detail {
-DigitizedSession readIgesFile(const std::string& path, const std::string& sourceName, const ImportOptions& options) {
-  if (!igesParserSurvives(path))
-    throwInputError(SourceLocation{sourceName, 0, 0},
-                    "the IGES file is damaged: OpenCASCADE's IGES parser crashed on it; expected a valid IGES file with curves");
+DigitizedSession readIgesPath(const std::string& path, const std::string& sourceName, const ImportOptions& options) {
   return guarded("IGES", sourceName, [&] {
     IGESControl_Reader reader;  // registers the IGES parameters
     // By default the IGES reader splits B-splines at C0/C1 knots (a rational circle comes back
@@ -283,6 +255,23 @@ DigitizedSession readIgesFile(const std::string& path, const std::string& source
     reader.TransferRoots();
     return curvesOf(reader, reader.OneShape(), "IGES", sourceName, options);
   });
+}
+
+}  // namespace
+
+DigitizedSession readStepCurves(std::istream& in, const std::string& sourceName, const ImportOptions& options) {
+  const std::string bytes = detail::readWholeStream(in, sourceName);
+  detail::requireNoNulBytes(bytes, sourceName);
+  if (detail::trim(bytes).empty())
+    throwInputError(SourceLocation{sourceName, 1, 0}, "no curves (empty file); expected a STEP (ISO 10303-21) file");
+  detail::requireSurvivesInChild([&] { readStepText(bytes, sourceName, options); }, childRead("STEP", sourceName));
+  return readStepText(bytes, sourceName, options);
+}
+
+namespace detail {
+DigitizedSession readIgesFile(const std::string& path, const std::string& sourceName, const ImportOptions& options) {
+  requireSurvivesInChild([&] { readIgesPath(path, sourceName, options); }, childRead("IGES", sourceName));
+  return readIgesPath(path, sourceName, options);
 }
 }  // namespace detail
 
@@ -296,15 +285,15 @@ DigitizedSession readIgesCurves(std::istream& in, const std::string& sourceName,
   std::error_code ec;
   const std::filesystem::path temp = std::filesystem::temp_directory_path(ec) /
       ("bodymodel-iges-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".igs");
-  {
-    std::ofstream out(temp, std::ios::binary);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throwIoError(temp.string(), "cannot write a temporary copy of the IGES data");
-  }
   struct RemoveOnExit {
     std::filesystem::path path;
     ~RemoveOnExit() { std::error_code ignored; std::filesystem::remove(path, ignored); }
   } cleanup{temp};
+  try {
+    writeTextFile(temp, bytes);
+  } catch (const Error& e) {
+    throwIoError(temp.string(), "cannot write a temporary copy of the IGES data (" + e.message() + ")");
+  }
   return detail::readIgesFile(temp.string(), sourceName, options);
 }
 

@@ -1,32 +1,30 @@
 // Mesh reader through assimp (see mesh_reader.hpp for what is kept and what is merged).
 #include "bodymodel/importers/mesh_reader.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cctype>
-#include <cstdio>
-#include <cstring>
-#include <functional>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
+#include <cctype>
 #include <cstdint>
+#include <cstring>
+#include <functional>
 #include <fstream>
 #include <istream>
 #include <iterator>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "bodymodel/error.hpp"
+#include "child_guard.hpp"
 
 namespace bodymodel {
 namespace {
@@ -249,93 +247,77 @@ Mesh toMesh(const aiScene* scene, const Assimp::Importer& importer, const std::s
 
 // --- zip-based formats in a child process ------------------------------------------------
 // assimp's zip reader (3MF) aborts the whole process on some damaged archives (an internal
-// assertion, found by fuzzing: ZipArchiveIOSystem.cpp, D3MFOpcPackage.cpp) instead of
-// reporting an error. Such files are imported in a forked child that sends the mesh, or
-// the error, back through a pipe; a child that dies becomes one clear input error.
-bool looksLikeZip(const std::string& head) { return head.size() >= 4 && head.compare(0, 4, "PK\x03\x04", 4) == 0; }
+// assertion, e.g. on an entry whose CRC-32 does not match; found by fuzzing) instead of
+// reporting an error. Its zip library finds an archive by the directory at its end, so bytes
+// in front of the archive do not stop it: every input that holds a zip record signature
+// anywhere is imported in a forked child (child_guard.hpp), which sends the mesh back.
+constexpr std::string_view kZipSignatures[] = {
+    {"PK\x03\x04", 4},  // local file header
+    {"PK\x01\x02", 4},  // central directory entry
+    {"PK\x05\x06", 4},  // end of central directory
+    {"PK\x06\x07", 4},  // zip64 end of central directory locator
+};
+constexpr std::size_t kZipSignatureSize = 4;
+
+bool holdsZipSignature(std::string_view bytes) {
+  for (const std::string_view signature : kZipSignatures)
+    if (bytes.find(signature) != std::string_view::npos) return true;
+  return false;
+}
+
+// The same over a file, read in blocks that overlap by less than a signature.
+bool fileHoldsZipSignature(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string window;
+  std::vector<char> block(1 << 20);
+  while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0) {
+    window.append(block.data(), static_cast<std::size_t>(in.gcount()));
+    if (holdsZipSignature(window)) return true;
+    window.erase(0, window.size() - std::min(window.size(), kZipSignatureSize - 1));
+  }
+  return false;
+}
 
 template <class T>
 void put(std::string& out, const T& value) {
   out.append(reinterpret_cast<const char*>(&value), sizeof value);
 }
 template <class T>
-bool take(const std::string& in, std::size_t& at, T& value) {
-  if (in.size() - at < sizeof value) return false;
-  std::memcpy(static_cast<void*>(&value), in.data() + at, sizeof value);
-  at += sizeof value;
+bool take(std::string_view& in, T& value) {
+  if (in.size() < sizeof value) return false;
+  std::memcpy(static_cast<void*>(&value), in.data(), sizeof value);
+  in.remove_prefix(sizeof value);
   return true;
 }
 
-Mesh importInChild(const std::function<Mesh()>& import, const std::string& source) {
-  int fds[2];
-  if (::pipe(fds) != 0) return import();
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    return import();
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    // assimp's assertion text would only repeat, less clearly, the error the parent reports
-    if (const int devnull = ::open("/dev/null", O_WRONLY); devnull >= 0) ::dup2(devnull, STDERR_FILENO);
-    std::string out;
-    try {
-      const Mesh mesh = import();
-      out.push_back('M');
-      put(out, static_cast<std::uint64_t>(mesh.vertices.size()));
-      put(out, static_cast<std::uint64_t>(mesh.faces.size()));
-      for (const auto& v : mesh.vertices) put(out, v);
-      for (const auto& f : mesh.faces) put(out, f);
-    } catch (const Error& e) {
-      out.push_back('E');
-      put(out, static_cast<int>(e.kind()));
-      put(out, static_cast<std::uint64_t>(e.where().line));
-      out += e.message();
-    } catch (const std::exception& e) {
-      out.push_back('X');
-      out += e.what();
-    }
-    for (std::size_t at = 0; at < out.size();) {
-      const ssize_t n = ::write(fds[1], out.data() + at, out.size() - at);
-      if (n <= 0) break;
-      at += static_cast<std::size_t>(n);
-    }
-    ::close(fds[1]);
-    ::_exit(0);  // no destructors or exit handlers of the parent's state in the child
-  }
-  ::close(fds[1]);
-  std::string in;
-  char buffer[1 << 16];
-  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) > 0;) in.append(buffer, static_cast<std::size_t>(n));
-  ::close(fds[0]);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  const bool childFinished = WIFEXITED(status) && WEXITSTATUS(status) == 0 && !in.empty();
-  if (!childFinished)
-    throwInputError(SourceLocation{source, 0, 0}, "the archive is damaged: the reader of its format aborted on it; expected a valid 3MF (zip) file");
-  std::size_t at = 1;
-  if (in[0] == 'E') {
-    int kind = 0;
-    std::uint64_t line = 0;
-    take(in, at, kind);
-    take(in, at, line);
-    throw Error(static_cast<ErrorKind>(kind), in.substr(at), SourceLocation{source, static_cast<std::size_t>(line), 0});
-  }
-  if (in[0] == 'X') throw Error(ErrorKind::Internal, in.substr(1), SourceLocation{source, 0, 0});
+// A mesh as bytes for the trip from the child: counts, then the vertex and face arrays.
+std::string encodeMesh(const Mesh& mesh) {
+  std::string out;
+  put(out, static_cast<std::uint64_t>(mesh.vertices.size()));
+  put(out, static_cast<std::uint64_t>(mesh.faces.size()));
+  for (const auto& v : mesh.vertices) put(out, v);
+  for (const auto& f : mesh.faces) put(out, f);
+  return out;
+}
+
+Mesh decodeMesh(std::string_view in, const std::string& source) {
   std::uint64_t vertices = 0, faces = 0;
   Mesh mesh;
-  bool ok = take(in, at, vertices) && take(in, at, faces) &&
-            in.size() - at == vertices * sizeof(Eigen::Vector3d) + faces * sizeof(Mesh::Face);
-  if (ok) {
-    mesh.vertices.resize(vertices);
-    mesh.faces.resize(faces);
-    for (auto& v : mesh.vertices) take(in, at, v);
-    for (auto& f : mesh.faces) take(in, at, f);
-  }
-  if (!ok) throw Error(ErrorKind::Internal, "the mesh import child sent a malformed reply", SourceLocation{source, 0, 0});
+  const bool ok = take(in, vertices) && take(in, faces) &&
+                  in.size() == vertices * sizeof(Eigen::Vector3d) + faces * sizeof(Mesh::Face);
+  if (!ok) throw Error(ErrorKind::Internal, "the mesh import child sent a malformed mesh", SourceLocation{source, 0, 0});
+  mesh.vertices.resize(vertices);
+  mesh.faces.resize(faces);
+  for (auto& v : mesh.vertices) take(in, v);
+  for (auto& f : mesh.faces) take(in, f);
   return mesh;
+}
+
+// Runs `import` here, or in a child when the input may be a zip archive.
+Mesh importGuarded(const std::function<Mesh()>& import, bool mayBeZip, const std::string& source) {
+  if (!mayBeZip) return import();
+  const detail::ChildRead read{source, "assimp's mesh reader", "a valid 3MF (zip) or other mesh file"};
+  return decodeMesh(detail::runInChild([&] { return encodeMesh(import()); }, read), source);
 }
 
 }  // namespace
@@ -345,14 +327,11 @@ Mesh readMesh(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throwIoError(path.string(), "cannot open the file (no such file)");
   if (std::filesystem::file_size(path, ec) == 0 && !ec)
     throwInputError(SourceLocation{path.string(), 0, 0}, "the file is empty; expected a mesh");
-  bool zip = false;
   {
     std::ifstream in(path, std::ios::binary);
-    char head[4] = {};
-    in.read(head, 4);
-    const std::string start(head, static_cast<std::size_t>(in.gcount()));
-    zip = looksLikeZip(start);
-    if (looksLikePly(start)) {
+    char head[3] = {};
+    in.read(head, 3);
+    if (looksLikePly(std::string(head, static_cast<std::size_t>(in.gcount())))) {
       in.clear();
       in.seekg(0);
       checkPlyStructure(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), path.string());
@@ -363,7 +342,7 @@ Mesh readMesh(const std::filesystem::path& path) {
     const aiScene* scene = importer.ReadFile(path.string(), kImportFlags);
     return toMesh(scene, importer, path.string());
   };
-  return zip ? importInChild(import, path.string()) : import();
+  return importGuarded(import, fileHoldsZipSignature(path), path.string());
 }
 
 Mesh readMesh(std::istream& in, const std::string& formatHint, const std::string& sourceName) {
@@ -375,7 +354,7 @@ Mesh readMesh(std::istream& in, const std::string& formatHint, const std::string
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, formatHint.c_str());
     return toMesh(scene, importer, sourceName);
   };
-  return looksLikeZip(bytes) ? importInChild(import, sourceName) : import();
+  return importGuarded(import, holdsZipSignature(bytes), sourceName);
 }
 
 }  // namespace bodymodel

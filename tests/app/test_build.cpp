@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "bodymodel/importers/mesh_reader.hpp"
 
@@ -164,6 +165,21 @@ TEST(BuildCommand, AFailureLeavesAnExistingOutputFolderUntouched) {
         << "staging folder left behind: " << e.path();
   fs::remove_all(out);
   fs::remove_all(bad);
+}
+
+// A STEP file that crashes OpenCASCADE's loader (fuzzing found it; a segfault before) and the
+// input it was first reported with, when the checkout has it.
+TEST(CheckCommand, AStepFileThatCrashesTheCadReaderIsOneInputError) {
+  std::vector<fs::path> files{fs::path(BODYMODEL_SOURCE_DIR) / "tests/fuzz/corpus/step/crash_empty_parameter_in_nested_lists.step"};
+  if (const fs::path reported = fs::path(BODYMODEL_SHARED_DIR) / "regressions/step-reader-segv.step"; fs::exists(reported))
+    files.push_back(reported);
+  for (const fs::path& file : files) {
+    const ProgramRun r = run("check '" + file.string() + "'");
+    EXPECT_EQ(r.status, 2) << file << " (-1: ended by a signal)\n" << r.out;
+    EXPECT_EQ(r.out, "error: " + file.string() +
+                         ": the file is damaged: OpenCASCADE's STEP reader crashed on it (segmentation fault); "
+                         "expected a valid STEP file with curves\n");
+  }
 }
 
 TEST(BuildCommand, UsageErrorsExitWithStatus2) {

@@ -4,11 +4,13 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "bodymodel/exporters/mesh_writers.hpp"
 #include "modeler/mesh_shapes.hpp"
@@ -146,6 +148,45 @@ TEST_F(Inspect, AnUnreadableFileGivesStatus2AndNamesIt) {
   EXPECT_TRUE(report[0].contains("error"));
   EXPECT_EQ(report[1]["faces"], 12);
   EXPECT_TRUE(report[2].contains("error"));
+}
+
+// A 3MF package whose model entry fails its CRC-32 check makes assimp 5.2 abort; with one
+// byte in front of the package it used to be read in this process, so the program died.
+std::string damagedAndPrefixed(std::string zip) {
+  const auto u16 = [&](std::size_t at) { return unsigned(std::uint8_t(zip[at])) | unsigned(std::uint8_t(zip[at + 1])) << 8; };
+  const auto u32 = [&](std::size_t at) { return u16(at) | u16(at + 2) << 16; };
+  const std::size_t directoryEnd = zip.rfind(std::string("PK\x05\x06", 4));
+  if (directoryEnd == std::string::npos) return {};
+  std::size_t entry = u32(directoryEnd + 16);
+  for (unsigned e = 0; e < u16(directoryEnd + 10); ++e) {
+    const std::size_t nameLength = u16(entry + 28);
+    if (zip.compare(entry + 46, nameLength, "3D/3DModel.model") == 0) {
+      zip[entry + 16] ^= 1;           // CRC-32 in the central directory
+      zip[u32(entry + 42) + 14] ^= 1;  // and in the local header, so that they agree
+      return "x" + zip;
+    }
+    entry += 46 + nameLength + u16(entry + 30) + u16(entry + 32);
+  }
+  return {};
+}
+
+TEST_F(Inspect, ADamaged3mfBehindAPrefixIsOneInputError) {
+  writeMesh(test::cubeMesh(10.0), dir_ / "good.3mf");
+  std::ifstream good(dir_ / "good.3mf", std::ios::binary);
+  const std::string damaged = damagedAndPrefixed({std::istreambuf_iterator<char>(good), std::istreambuf_iterator<char>()});
+  ASSERT_FALSE(damaged.empty()) << "the writer's 3MF package has no 3D/3DModel.model entry";
+  std::ofstream(dir_ / "damaged.3mf", std::ios::binary) << damaged;
+  std::vector<fs::path> files{dir_ / "damaged.3mf"};
+  // The input this crash was first reported with, when the checkout has it.
+  if (const fs::path reported = fs::path(BODYMODEL_SHARED_DIR) / "regressions/prefixed-zip-abort.3mf"; fs::exists(reported))
+    files.push_back(reported);
+  for (const fs::path& file : files) {
+    const ProgramRun run = inspect("'" + file.string() + "'");
+    EXPECT_EQ(run.status, 2) << file << " (-1: ended by a signal)\n" << run.err;
+    EXPECT_EQ(run.err, "error: " + file.string() +
+                           ": the file is damaged: assimp's mesh reader crashed on it (abort); "
+                           "expected a valid 3MF (zip) or other mesh file\n");
+  }
 }
 
 TEST_F(Inspect, NoFileIsAUsageError) {

@@ -194,6 +194,15 @@ TEST(CadCurvesErrors, StepWithFlaggedEntityIsRefused) {
                      "invalid STEP entity #13");
 }
 
+// Found by fuzzing: an empty parameter among nested lists makes OCC 7.6's STEP loader
+// dereference a null entity (in Interface_InterfaceModel::AddEntity), which killed the
+// program; the reader now reads STEP in a child process first.
+TEST(CadCurvesErrors, AStepFileThatCrashesOpenCascadesLoaderIsOneClearError) {
+  const fs::path path = fs::path(BODYMODEL_SOURCE_DIR) / "tests/fuzz/corpus/step/crash_empty_parameter_in_nested_lists.step";
+  EXPECT_INPUT_ERROR(testing::errorOf(&readStepCurves, slurp(path), "crash.step"), "crash.step",
+                     "the file is damaged: OpenCASCADE's STEP reader crashed on it");
+}
+
 TEST(CadCurvesErrors, IgesWithoutCurves) {
   IGESControl_Controller::Init();
   IGESControl_Writer writer("MM", 0);
@@ -221,5 +230,19 @@ TEST(CadCurvesDamaged, AnIgesFileThatBreaksOpenCascadesParserIsOneClearError) {
   } catch (const bodymodel::Error& e) {
     EXPECT_EQ(e.kind(), bodymodel::ErrorKind::Input);
     EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": ", 0), 0u) << e.what();
+  }
+}
+
+// The input this crash was first reported with, when the checkout has it (skipped otherwise).
+TEST(CadCurvesDamaged, TheReportedStepSegfaultIsOneClearError) {
+  const std::filesystem::path file = std::filesystem::path(BODYMODEL_SHARED_DIR) / "regressions/step-reader-segv.step";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  try {
+    bodymodel::readDigitizerFile(file);
+    FAIL() << "no error";
+  } catch (const bodymodel::Error& e) {
+    EXPECT_EQ(e.kind(), bodymodel::ErrorKind::Input);
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": the file is damaged: OpenCASCADE's STEP reader crashed", 0), 0u)
+        << e.what();
   }
 }

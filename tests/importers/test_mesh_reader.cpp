@@ -254,6 +254,44 @@ TEST(MeshReaderDamagedArchive, AssimpAbortingOnADamaged3mfBecomesOneClearError) 
     FAIL() << "no error";
   } catch (const bodymodel::Error& e) {
     EXPECT_EQ(e.kind(), bodymodel::ErrorKind::Input);
-    EXPECT_NE(std::string(e.what()).find(file.string() + ": the archive is damaged"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": the file is damaged: assimp's mesh reader crashed", 0), 0u)
+        << e.what();
+  }
+}
+
+// An archive with an entry that fails its CRC-32 check and one byte in front of it:
+// assimp's zip library still finds the archive, so the reader must not go by the first bytes.
+TEST(MeshReaderDamagedArchive, AnArchiveBehindAPrefixIsStillReadInAChild) {
+  const std::filesystem::path file =
+      std::filesystem::path(BODYMODEL_SOURCE_DIR) / "tests/fuzz/corpus/mesh_reader/crash_3mf_prefixed_bad_crc.3mf";
+  const std::string expected = ": the file is damaged: assimp's mesh reader crashed on it (abort)";
+  try {
+    bodymodel::readMesh(file);
+    FAIL() << "no error";
+  } catch (const bodymodel::Error& e) {
+    EXPECT_EQ(e.kind(), bodymodel::ErrorKind::Input);
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + expected, 0), 0u) << e.what();
+  }
+  std::ifstream bytes(file, std::ios::binary);
+  try {
+    bodymodel::readMesh(bytes, "", "prefixed.3mf");
+    FAIL() << "no error";
+  } catch (const bodymodel::Error& e) {
+    EXPECT_EQ(e.kind(), bodymodel::ErrorKind::Input);
+    EXPECT_EQ(std::string(e.what()).rfind("prefixed.3mf" + expected, 0), 0u) << e.what();
+  }
+}
+
+// The input this crash was first reported with, when the checkout has it (skipped otherwise).
+TEST(MeshReaderDamagedArchive, TheReportedPrefixedZipAbortIsOneClearError) {
+  const std::filesystem::path file = std::filesystem::path(BODYMODEL_SHARED_DIR) / "regressions/prefixed-zip-abort.3mf";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  try {
+    bodymodel::readMesh(file);
+    FAIL() << "no error";
+  } catch (const bodymodel::Error& e) {
+    EXPECT_EQ(e.kind(), bodymodel::ErrorKind::Input);
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": the file is damaged: assimp's mesh reader crashed", 0), 0u)
+        << e.what();
   }
 }
