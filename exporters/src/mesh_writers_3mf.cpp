@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bodymodel/exporters/mesh_writers.hpp"
+#include "bodymodel/text_file.hpp"
 #include "mesh_writers_common.hpp"
 #include "zip_package.hpp"
 
@@ -81,7 +82,7 @@ void write3mf(const Mesh& mesh, std::ostream& out, const MeshWriteOptions& optio
 }
 
 void write3mf(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {
-  detail::writeToPath(path, [&](std::ostream& out) { write3mf(mesh, out, options); });
+  writeFileWith(path, [&](std::ostream& out) { write3mf(mesh, out, options); });
 }
 
 }  // namespace bodymodel

@@ -10,6 +10,7 @@
 
 #include "bodymodel/error.hpp"
 #include "bodymodel/exporters/mesh_writers.hpp"
+#include "bodymodel/text_file.hpp"
 #include "mesh_writers_common.hpp"
 
 namespace bodymodel {
@@ -84,7 +85,7 @@ void writeGlb(const Mesh& mesh, std::ostream& out, const MeshWriteOptions& optio
 }
 
 void writeGlb(const Mesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {
-  detail::writeToPath(path, [&](std::ostream& out) { writeGlb(mesh, out, options); });
+  writeFileWith(path, [&](std::ostream& out) { writeGlb(mesh, out, options); });
 }
 
 }  // namespace bodymodel
