@@ -6,19 +6,6 @@
 
 namespace bodymodel {
 
-Point3 pointAtArcFraction(const std::vector<Point3>& polyline, double fraction) {
-  if (polyline.size() == 1) return polyline.front();
-  double total = 0.0;
-  for (std::size_t i = 1; i < polyline.size(); ++i) total += (polyline[i] - polyline[i - 1]).norm();
-  double target = std::clamp(fraction, 0.0, 1.0) * total;
-  for (std::size_t i = 1; i < polyline.size(); ++i) {
-    const double seg = (polyline[i] - polyline[i - 1]).norm();
-    if (target <= seg && seg > 0) return polyline[i - 1] + (target / seg) * (polyline[i] - polyline[i - 1]);
-    target -= seg;
-  }
-  return polyline.back();
-}
-
 BodyFrameFit findBodyFrame(const std::vector<Point3>& dorsal, const std::vector<Point3>& ventral,
                            SnoutEnd snout) {
   BodyFrameFit fit;

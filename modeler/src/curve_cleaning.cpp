@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "bodymodel/arc_length.hpp"
+
 namespace bodymodel {
 namespace {
 // A slip goes out and comes back: its point stands off the chord of its neighbours by more than
@@ -64,10 +66,11 @@ void removeStylusSlips(DigitizedCurve& curve, double slipDistanceMm, bool closed
 }
 
 double polylineLength(const std::vector<DigitizedPoint>& points, bool closed) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i].position - points[i - 1].position).norm();
-  if (closed && points.size() > 2) length += (points.front().position - points.back().position).norm();
-  return length;
+  std::vector<Point3> positions;
+  positions.reserve(points.size());
+  for (const DigitizedPoint& p : points) positions.push_back(p.position);
+  if (positions.empty()) return 0.0;
+  return cumulativeLengths(positions, closed && positions.size() > 2).back();
 }
 
 }  // namespace bodymodel

@@ -13,6 +13,7 @@
 #include <gp_Vec.hxx>
 #include <math_Matrix.hxx>
 
+#include "bodymodel/arc_length.hpp"
 #include "bodymodel/error.hpp"
 
 namespace bodymodel {
@@ -75,15 +76,12 @@ Handle(Geom_BSplineCurve) makeCurve(const KnotLayout& layout, const Eigen::Matri
   return new Geom_BSplineCurve(poles, knots, mults, p, false);
 }
 
+// Chord-length parameters in [0,1]; a closed curve's last chord (back to the first point) counts.
 std::vector<double> chordParameters(const std::vector<Point3>& pts, bool closed) {
-  std::vector<double> t(pts.size(), 0.0);
-  double total = 0.0;
-  for (std::size_t i = 1; i < pts.size(); ++i) {
-    total += (pts[i] - pts[i - 1]).norm();
-    t[i] = total;
-  }
-  if (closed) total += (pts.front() - pts.back()).norm();
+  std::vector<double> t = cumulativeLengths(pts, closed);
+  const double total = t.back();
   if (total <= 0.0) throwGeometryError("curve points are all at one place");
+  t.resize(pts.size());
   for (double& v : t) v /= total;
   if (!closed) t.back() = 1.0;
   return t;

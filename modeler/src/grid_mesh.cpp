@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "bodymodel/arc_length.hpp"
 #include "bodymodel/error.hpp"
 #include "surface_evaluator.hpp"
 
@@ -17,18 +18,6 @@ using detail::Vec3;
 
 // Samples along v used to measure midline arc length and profile curvature.
 constexpr int kMidlineSamples = 4096;
-
-// Inverts a monotone cumulative table: the parameter where `cumulative` reaches `target`.
-double invertCumulative(const std::vector<double>& params, const std::vector<double>& cumulative,
-                        double target) {
-  auto it = std::lower_bound(cumulative.begin(), cumulative.end(), target);
-  if (it == cumulative.begin()) return params.front();
-  if (it == cumulative.end()) return params.back();
-  const std::size_t i = static_cast<std::size_t>(it - cumulative.begin());
-  const double span = cumulative[i] - cumulative[i - 1];
-  const double t = span > 0 ? (target - cumulative[i - 1]) / span : 0.0;
-  return params[i - 1] + t * (params[i] - params[i - 1]);
-}
 
 // v of the L+1 stations (first = snout pole, last = tail pole).
 std::vector<double> stationParameters(const SurfaceEvaluator& eval, int stations, StationSpacing spacing) {
@@ -58,12 +47,10 @@ std::vector<double> stationParameters(const SurfaceEvaluator& eval, int stations
     weight[0] = weight[1];
     weight.back() = weight[weight.size() - 2];
   }
-  std::vector<double> length(vs.size(), 0.0), curv(vs.size(), 0.0);
-  for (std::size_t i = 1; i < vs.size(); ++i) {
-    const double ds = (mid[i] - mid[i - 1]).norm();
-    length[i] = length[i - 1] + ds;
-    curv[i] = curv[i - 1] + 0.5 * (weight[i] + weight[i - 1]) * ds;
-  }
+  const std::vector<double> length = cumulativeLengths(mid);
+  std::vector<double> curv(vs.size(), 0.0);
+  for (std::size_t i = 1; i < vs.size(); ++i)
+    curv[i] = curv[i - 1] + 0.5 * (weight[i] + weight[i - 1]) * (mid[i] - mid[i - 1]).norm();
   if (length.back() <= 0) throwGeometryError("the surface midline has zero length");
   std::vector<double> measure(vs.size());
   for (std::size_t i = 0; i < vs.size(); ++i) {
@@ -75,7 +62,7 @@ std::vector<double> stationParameters(const SurfaceEvaluator& eval, int stations
   out.front() = eval.v0();
   out.back() = eval.v1();
   for (int k = 1; k < stations; ++k)
-    out[static_cast<std::size_t>(k)] = invertCumulative(vs, measure, static_cast<double>(k) / stations);
+    out[static_cast<std::size_t>(k)] = interpolateIncreasing(measure, vs, static_cast<double>(k) / stations);
   return out;
 }
 
@@ -83,17 +70,11 @@ std::vector<double> stationParameters(const SurfaceEvaluator& eval, int stations
 void appendRing(const SurfaceEvaluator& eval, double v, int around, std::vector<Vec3>& nodes) {
   const auto line = eval.isoV(v);
   const int samples = std::max(512, 64 * around);
-  std::vector<double> us(static_cast<std::size_t>(samples) + 1), length(us.size(), 0.0);
-  Vec3 previous = eval.point(line, eval.u0());
-  us[0] = eval.u0();
-  for (std::size_t i = 1; i < us.size(); ++i) {
-    us[i] = eval.u0() + eval.uPeriod() * static_cast<double>(i) / samples;
-    const Vec3 p = eval.point(line, us[i]);
-    length[i] = length[i - 1] + (p - previous).norm();
-    previous = p;
-  }
+  std::vector<double> us(static_cast<std::size_t>(samples) + 1);
+  for (std::size_t i = 0; i < us.size(); ++i) us[i] = eval.u0() + eval.uPeriod() * static_cast<double>(i) / samples;
+  const ArcLengthTable ring = ArcLengthTable::sampled(std::move(us), [&](double u) { return eval.point(line, u); });
   for (int k = 0; k < around; ++k) {
-    const double u = k == 0 ? eval.u0() : invertCumulative(us, length, length.back() * k / around);
+    const double u = k == 0 ? eval.u0() : ring.parameterAt(ring.length() * k / around);
     nodes.push_back(eval.point(line, u));
   }
 }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bodymodel/arc_length.hpp"
 #include "bodymodel/error.hpp"
 
 namespace bodymodel {
@@ -23,34 +24,23 @@ double frac(double x) { return x - std::floor(x); }
 // Arc length along a parameter path t(τ) = t0 + τ·span, τ ∈ [0,1], by dense chords.
 class ArcLength {
  public:
-  ArcLength(const Geom_BSplineCurve& curve, double t0, double span, int samples) : t0_(t0), span_(span) {
-    tau_.resize(samples + 1);
-    s_.resize(samples + 1);
-    Point3 previous = at(curve, t0);
-    for (int i = 0; i <= samples; ++i) {
-      tau_[i] = double(i) / samples;
-      const Point3 p = at(curve, t0 + tau_[i] * span);
-      s_[i] = i == 0 ? 0.0 : s_[i - 1] + (p - previous).norm();
-      previous = p;
-    }
-  }
-  double length() const { return s_.back(); }
+  ArcLength(const Geom_BSplineCurve& curve, double t0, double span, int samples)
+      : t0_(t0), span_(span),
+        table_(ArcLengthTable::sampled(uniformFractions(samples), [&](double tau) { return at(curve, t0 + tau * span); })) {}
+  double length() const { return table_.length(); }
   // Curve parameter at arc length s from the start.
-  double parameterAt(double s) const { return t0_ + span_ * interpolate(s_, tau_, s); }
+  double parameterAt(double s) const { return t0_ + span_ * table_.parameterAt(s); }
   // Arc length at path fraction τ.
-  double lengthAtFraction(double tau) const { return interpolate(tau_, s_, tau); }
+  double lengthAtFraction(double tau) const { return table_.lengthAt(tau); }
 
  private:
-  static double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
-    if (at <= x.front()) return y.front();
-    if (at >= x.back()) return y.back();
-    const auto it = std::upper_bound(x.begin(), x.end(), at);
-    const std::size_t i = static_cast<std::size_t>(it - x.begin());
-    const double f = (at - x[i - 1]) / std::max(x[i] - x[i - 1], 1e-300);
-    return y[i - 1] + f * (y[i] - y[i - 1]);
+  static std::vector<double> uniformFractions(int samples) {
+    std::vector<double> tau(static_cast<std::size_t>(samples) + 1);
+    for (int i = 0; i <= samples; ++i) tau[static_cast<std::size_t>(i)] = double(i) / samples;
+    return tau;
   }
   double t0_, span_;
-  std::vector<double> tau_, s_;
+  ArcLengthTable table_;
 };
 
 // Monotone piecewise cubic (Fritsch–Carlson slopes, zero slope at both ends) through (x_k, y_k).

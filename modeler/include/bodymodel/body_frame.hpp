@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "bodymodel/arc_length.hpp"  // pointAtArcFraction, which the frame is found with
 #include "bodymodel/curve.hpp"
 #include "bodymodel/curve_model.hpp"
 
@@ -24,8 +25,5 @@ struct BodyFrameFit {
 // coincide or do not run side by side.
 BodyFrameFit findBodyFrame(const std::vector<Point3>& dorsal, const std::vector<Point3>& ventral,
                            SnoutEnd snout);
-
-// Point at a fraction [0,1] of a polyline's arc length.
-Point3 pointAtArcFraction(const std::vector<Point3>& polyline, double fraction);
 
 }  // namespace bodymodel
