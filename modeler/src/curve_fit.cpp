@@ -1,9 +1,5 @@
 #include "bodymodel/curve_fit.hpp"
 
-#include <BSplCLib.hxx>
-#include <TColStd_Array1OfInteger.hxx>
-#include <TColStd_Array1OfReal.hxx>
-#include <TColgp_Array1OfPnt.hxx>
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -11,70 +7,14 @@
 #include <Eigen/Dense>
 #include <gp_Pnt.hxx>
 #include <gp_Vec.hxx>
-#include <math_Matrix.hxx>
 
 #include "bodymodel/arc_length.hpp"
+#include "bodymodel/bspline_basis.hpp"
 #include "bodymodel/error.hpp"
+#include "occ_geometry.hpp"
 
 namespace bodymodel {
 namespace {
-
-// Uniform knot layout of n control points, open (clamped to [0,1]) or periodic on [0,1).
-struct KnotLayout {
-  int degree = 3;
-  int poles = 0;
-  bool periodic = false;
-  TColStd_Array1OfReal flat;  // flat knot sequence that BSplCLib evaluates on
-
-  KnotLayout(int n, int p, bool isPeriodic) : degree(p), poles(n), periodic(isPeriodic) {
-    if (periodic) {
-      // Unclamped sequence t_j = (j - p)/n; basis i acts on pole i mod n.
-      flat.Resize(1, n + 2 * p + 1, false);
-      for (int j = 0; j < n + 2 * p + 1; ++j) flat(j + 1) = double(j - p) / n;
-    } else {
-      flat.Resize(1, n + p + 1, false);
-      const int spans = n - p;
-      for (int j = 0; j < n + p + 1; ++j) {
-        const int k = std::clamp(j - p, 0, spans);
-        flat(j + 1) = double(k) / spans;
-      }
-    }
-  }
-
-  // Non-zero basis values at t and the pole index of the first one.
-  void basis(double t, int& first, double* values) const {
-    math_Matrix m(1, 1, 1, degree + 1);
-    int firstIndex = 0;
-    BSplCLib::EvalBsplineBasis(0, degree + 1, flat, t, firstIndex, m);
-    first = firstIndex - 1;  // 0-based
-    for (int k = 0; k <= degree; ++k) values[k] = m(1, k + 1);
-  }
-  int pole(int index) const { return periodic ? ((index % poles) + poles) % poles : index; }
-};
-
-Handle(Geom_BSplineCurve) makeCurve(const KnotLayout& layout, const Eigen::MatrixX3d& c) {
-  const int n = layout.poles, p = layout.degree;
-  TColgp_Array1OfPnt poles(1, n);
-  for (int i = 0; i < n; ++i) poles(i + 1) = gp_Pnt(c(i, 0), c(i, 1), c(i, 2));
-  if (layout.periodic) {
-    TColStd_Array1OfReal knots(1, n + 1);
-    TColStd_Array1OfInteger mults(1, n + 1);
-    for (int j = 0; j <= n; ++j) {
-      knots(j + 1) = double(j) / n;
-      mults(j + 1) = 1;
-    }
-    // OCC numbers periodic poles like our unclamped basis folded mod n (checked in tests).
-    return new Geom_BSplineCurve(poles, knots, mults, p, true);
-  }
-  const int spans = n - p;
-  TColStd_Array1OfReal knots(1, spans + 1);
-  TColStd_Array1OfInteger mults(1, spans + 1);
-  for (int j = 0; j <= spans; ++j) {
-    knots(j + 1) = double(j) / spans;
-    mults(j + 1) = (j == 0 || j == spans) ? p + 1 : 1;
-  }
-  return new Geom_BSplineCurve(poles, knots, mults, p, false);
-}
 
 // Chord-length parameters in [0,1]; a closed curve's last chord (back to the first point) counts.
 std::vector<double> chordParameters(const std::vector<Point3>& pts, bool closed) {
@@ -87,96 +27,140 @@ std::vector<double> chordParameters(const std::vector<Point3>& pts, bool closed)
   return t;
 }
 
-struct Solved {
-  Eigen::MatrixX3d poles;
-  double gcv = 0.0;
-};
-
-CurveFit fit(const std::vector<Point3>& points, bool closed, const CurveFitOptions& o, const std::vector<double>& weights) {
-  const int m = static_cast<int>(points.size());
-  if (!weights.empty() && weights.size() != points.size()) throwGeometryError("one weight per point expected");
-  auto weight = [&](int i) { return weights.empty() ? 1.0 : weights[static_cast<std::size_t>(i)]; };
-  if (m < 4) throwGeometryError("a curve needs at least 4 points to be faired, found " + std::to_string(m));
-  const int p = o.degree;
-  int n = static_cast<int>(std::lround(o.controlPointsPerPoint * m));
-  n = std::clamp(n, o.minControlPoints, o.maxControlPoints);
-  n = std::min(n, std::max(m, p + 2));
-  KnotLayout layout(n, p, closed);
-
-  // Roughness penalty: squared second differences of the control polygon.
+// Roughness penalty: squared second differences of the control polygon (wrapping when periodic).
+Eigen::MatrixXd roughnessPenalty(const BSplineBasis& basis) {
+  const int n = basis.poles;
   Eigen::MatrixXd penalty = Eigen::MatrixXd::Zero(n, n);
-  const int firstRow = closed ? 0 : 1, lastRow = closed ? n : n - 1;
+  const int firstRow = basis.periodic ? 0 : 1, lastRow = basis.periodic ? n : n - 1;
   for (int i = firstRow; i < lastRow; ++i) {
-    const int idx[3] = {layout.pole(i - 1), i, layout.pole(i + 1)};
+    const int idx[3] = {basis.pole(i - 1), i, basis.pole(i + 1)};
     const double w[3] = {1.0, -2.0, 1.0};
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) penalty(idx[a], idx[b]) += w[a] * w[b];
   }
+  return penalty;
+}
 
-  Eigen::MatrixX3d data(m, 3);
-  for (int i = 0; i < m; ++i) data.row(i) = points[i].transpose();
+// The points with their weights, and their non-zero basis values at the current parameters.
+struct Samples {
+  Eigen::MatrixX3d data;
+  std::vector<double> weights;
+  std::vector<int> first;  // function of the first non-zero value
+  std::vector<std::array<double, kMaxBSplineDegree + 1>> values;
 
-  CurveFit result;
-  result.parameters = chordParameters(points, closed);
-  std::vector<int> first(m);
-  std::vector<std::array<double, 8>> values(m);
-
-  for (int pass = 0; pass <= o.parameterCorrectionPasses; ++pass) {
-    Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
-    Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(n, 3);
-    for (int i = 0; i < m; ++i) {
-      double t = result.parameters[i];
-      if (closed) t -= std::floor(t);
-      layout.basis(t, first[i], values[i].data());
-      const double wi = weight(i);
-      for (int a = 0; a <= p; ++a) {
-        const int ia = layout.pole(first[i] + a);
-        rhs.row(ia) += wi * values[i][a] * data.row(i);
-        for (int b = 0; b <= p; ++b) normal(ia, layout.pole(first[i] + b)) += wi * values[i][a] * values[i][b];
-      }
-    }
-    const double scale = normal.trace() / std::max(penalty.trace(), 1e-300);
-    Solved best;
-    best.gcv = std::numeric_limits<double>::infinity();
-    for (double logLambda = -8.0; logLambda <= 2.0; logLambda += 0.5) {
-      const double lambda = scale * std::pow(10.0, logLambda);
-      Eigen::LDLT<Eigen::MatrixXd> solver(normal + lambda * penalty);
-      if (solver.info() != Eigen::Success) continue;
-      Eigen::MatrixX3d c = solver.solve(rhs);
-      const double traceHat = solver.solve(normal).trace();
-      double rss = 0.0;
-      for (int i = 0; i < m; ++i) {
-        Eigen::RowVector3d q = Eigen::RowVector3d::Zero();
-        for (int a = 0; a <= p; ++a) q += values[i][a] * c.row(layout.pole(first[i] + a));
-        rss += weight(i) * (q - data.row(i)).squaredNorm();
-      }
-      const double dof = std::max(m - traceHat, 0.5);
-      const double gcv = m * rss / (dof * dof);
-      if (gcv < best.gcv) {
-        best.gcv = gcv;
-        best.poles = c;
-        result.smoothing = lambda / scale;
-      }
-    }
-    if (!std::isfinite(best.gcv)) throwGeometryError("the curve fit is singular");
-    result.curve = makeCurve(layout, best.poles);
-    for (int i = 0; i < m; ++i)
-      result.parameters[i] = closestParameter(*result.curve, points[i], result.parameters[i]);
+  Samples(const std::vector<Point3>& points, const std::vector<double>& w)
+      : data(static_cast<Eigen::Index>(points.size()), 3), weights(w.empty() ? std::vector<double>(points.size(), 1.0) : w),
+        first(points.size()), values(points.size()) {
+    for (std::size_t i = 0; i < points.size(); ++i) data.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
   }
+  int size() const { return static_cast<int>(first.size()); }
+  void evaluate(const BSplineBasis& basis, const std::vector<double>& parameters) {
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      double t = parameters[i];
+      if (basis.periodic) t -= std::floor(t);
+      first[i] = basis.nonZero(t, values[i].data());
+    }
+  }
+  // The curve with control points c at sample i.
+  Eigen::RowVector3d curveAt(const BSplineBasis& basis, const Eigen::MatrixX3d& c, int i) const {
+    Eigen::RowVector3d q = Eigen::RowVector3d::Zero();
+    for (int a = 0; a <= basis.degree; ++a) q += values[i][a] * c.row(basis.pole(first[i] + a));
+    return q;
+  }
+};
 
+// Normal equations of the weighted least-squares fit, BᵀWB c = BᵀW d.
+struct NormalEquations {
+  Eigen::MatrixXd normal;
+  Eigen::MatrixX3d rhs;
+};
+
+NormalEquations normalEquations(const BSplineBasis& basis, const Samples& s) {
+  const int n = basis.poles, p = basis.degree;
+  NormalEquations e{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixX3d::Zero(n, 3)};
+  for (int i = 0; i < s.size(); ++i) {
+    const double wi = s.weights[i];
+    for (int a = 0; a <= p; ++a) {
+      const int ia = basis.pole(s.first[i] + a);
+      e.rhs.row(ia) += wi * s.values[i][a] * s.data.row(i);
+      for (int b = 0; b <= p; ++b) e.normal(ia, basis.pole(s.first[i] + b)) += wi * s.values[i][a] * s.values[i][b];
+    }
+  }
+  return e;
+}
+
+struct Solved {
+  Eigen::MatrixX3d poles;
+  double gcv = std::numeric_limits<double>::infinity();
+  double smoothing = 0.0;  // penalty weight relative to the data's scale
+};
+
+// The penalty weight 10^-8 … 10^2 (in half decades, relative to the data's scale) with the
+// smallest generalized cross-validation score.
+Solved smoothestByCrossValidation(const BSplineBasis& basis, const NormalEquations& e, const Eigen::MatrixXd& penalty,
+                                  const Samples& s) {
+  const int m = s.size();
+  const double scale = e.normal.trace() / std::max(penalty.trace(), 1e-300);
+  Solved best;
+  for (double logLambda = -8.0; logLambda <= 2.0; logLambda += 0.5) {
+    const double lambda = scale * std::pow(10.0, logLambda);
+    Eigen::LDLT<Eigen::MatrixXd> solver(e.normal + lambda * penalty);
+    if (solver.info() != Eigen::Success) continue;
+    Eigen::MatrixX3d c = solver.solve(e.rhs);
+    const double traceHat = solver.solve(e.normal).trace();
+    double rss = 0.0;
+    for (int i = 0; i < m; ++i) rss += s.weights[i] * (s.curveAt(basis, c, i) - s.data.row(i)).squaredNorm();
+    const double dof = std::max(m - traceHat, 0.5);
+    const double gcv = m * rss / (dof * dof);
+    if (gcv < best.gcv) best = {c, gcv, lambda / scale};
+  }
+  if (!std::isfinite(best.gcv)) throwGeometryError("the curve fit is singular");
+  return best;
+}
+
+// Distances of the points to the fitted curve at their parameters, RMS, max and worst.
+void measureDistances(CurveFit& result, const std::vector<Point3>& points) {
+  const std::size_t m = points.size();
   result.distances.resize(m);
   double sum = 0.0;
-  for (int i = 0; i < m; ++i) {
-    const gp_Pnt q = result.curve->Value(result.parameters[i]);
-    const double d = (Point3(q.X(), q.Y(), q.Z()) - points[i]).norm();
+  for (std::size_t i = 0; i < m; ++i) {
+    const double d = (detail::toPoint(result.curve->Value(result.parameters[i])) - points[i]).norm();
     result.distances[i] = d;
     sum += d * d;
     if (d > result.max) {
       result.max = d;
-      result.worst = static_cast<std::size_t>(i);
+      result.worst = i;
     }
   }
-  result.rms = std::sqrt(sum / m);
+  result.rms = std::sqrt(sum / static_cast<double>(m));
+}
+
+// Control points: controlPointsPerPoint × points, within the options' bounds and at most one a point.
+int controlPointCount(int points, const CurveFitOptions& o) {
+  const int n = std::clamp(static_cast<int>(std::lround(o.controlPointsPerPoint * points)), o.minControlPoints, o.maxControlPoints);
+  return std::min(n, std::max(points, o.degree + 2));
+}
+
+CurveFit fit(const std::vector<Point3>& points, bool closed, const CurveFitOptions& o, const std::vector<double>& weights) {
+  const int m = static_cast<int>(points.size());
+  if (!weights.empty() && weights.size() != points.size()) throwGeometryError("one weight per point expected");
+  if (m < 4) throwGeometryError("a curve needs at least 4 points to be faired, found " + std::to_string(m));
+  if (o.degree < 1 || o.degree > kMaxBSplineDegree)
+    throwInputError({}, "curve fit: the degree must be 1 to " + std::to_string(kMaxBSplineDegree) + ", got " + std::to_string(o.degree));
+  const int n = controlPointCount(m, o);
+  const BSplineBasis basis = closed ? BSplineBasis::uniformPeriodic(n, o.degree) : BSplineBasis::uniformClamped(n, o.degree);
+  const Eigen::MatrixXd penalty = roughnessPenalty(basis);
+  Samples samples(points, weights);
+  CurveFit result;
+  result.parameters = chordParameters(points, closed);
+  for (int pass = 0; pass <= o.parameterCorrectionPasses; ++pass) {
+    samples.evaluate(basis, result.parameters);
+    const Solved best = smoothestByCrossValidation(basis, normalEquations(basis, samples), penalty, samples);
+    result.smoothing = best.smoothing;
+    result.curve = detail::makeOccCurve(basis, best.poles);
+    for (int i = 0; i < m; ++i) result.parameters[i] = closestParameter(*result.curve, points[i], result.parameters[i]);
+  }
+  measureDistances(result, points);
   return result;
 }
 

@@ -5,62 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bodymodel/bspline_basis.hpp"
 #include "bodymodel/error.hpp"
 
 namespace bodymodel::detail {
-namespace {
-
-constexpr int kMaxDegree = 25;  // OCC's own limit (Geom_BSplineSurface::MaxDegree)
-
-// Index of the knot span holding t in a clamped flat knot vector (n poles, degree p).
-int findSpan(const std::vector<double>& knots, int n, int p, double t) {
-  if (t >= knots[n]) return n - 1;
-  if (t <= knots[p]) return p;
-  auto it = std::upper_bound(knots.begin() + p, knots.begin() + n + 1, t);
-  return static_cast<int>(it - knots.begin()) - 1;
-}
-
-// The p+1 non-zero basis functions N[span-p .. span] at t and their first derivatives
-// (The NURBS Book, algorithms A2.2 and A2.3 for one derivative).
-void basisFunctions(const std::vector<double>& knots, int p, int span, double t, double* N, double* dN) {
-  double ndu[kMaxDegree + 1][kMaxDegree + 1];
-  double left[kMaxDegree + 1], right[kMaxDegree + 1];
-  ndu[0][0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
-    left[j] = t - knots[span + 1 - j];
-    right[j] = knots[span + j] - t;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];
-      const double temp = ndu[r][j - 1] / ndu[j][r];
-      ndu[r][j] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    ndu[j][j] = saved;
-  }
-  for (int r = 0; r <= p; ++r) {
-    N[r] = ndu[r][p];
-    if (p == 0) {
-      dN[r] = 0.0;
-      continue;
-    }
-    double d = 0.0;
-    if (r >= 1) d += ndu[r - 1][p - 1] / ndu[p][r - 1];
-    if (r <= p - 1) d -= ndu[r][p - 1] / ndu[p][r];
-    dN[r] = p * d;
-  }
-}
-
-std::vector<double> distinctWithin(const std::vector<double>& knots, double lo, double hi) {
-  std::vector<double> out;
-  for (double k : knots) {
-    if (k < lo - 1e-12 || k > hi + 1e-12) continue;
-    if (out.empty() || k - out.back() > 1e-12 * (hi - lo)) out.push_back(std::clamp(k, lo, hi));
-  }
-  return out;
-}
-
-}  // namespace
 
 Vec3 SurfacePoint::normal() const {
   const Vec3 n = sv.cross(su);
@@ -79,7 +27,7 @@ SurfaceEvaluator::SurfaceEvaluator(const Geom_BSplineSurface& surface) {
   vDegree_ = flat->VDegree();
   nu_ = flat->NbUPoles();
   nv_ = flat->NbVPoles();
-  if (uDegree_ > kMaxDegree || vDegree_ > kMaxDegree || uDegree_ < 1 || vDegree_ < 1)
+  if (uDegree_ > kMaxBSplineDegree || vDegree_ > kMaxBSplineDegree || uDegree_ < 1 || vDegree_ < 1)
     throwGeometryError("surface degree out of the supported range 1..25");
   const TColStd_Array1OfReal& uk = flat->UKnotSequence();
   const TColStd_Array1OfReal& vk = flat->VKnotSequence();
@@ -94,8 +42,8 @@ SurfaceEvaluator::SurfaceEvaluator(const Geom_BSplineSurface& surface) {
       const double w = rational ? flat->Weight(i + 1, j + 1) : 1.0;
       poles_[static_cast<std::size_t>(i) * nv_ + j] = Vec4(w * P.X(), w * P.Y(), w * P.Z(), w);
     }
-  uBreaks_ = distinctWithin(uKnots_, u0_, u1_);
-  vBreaks_ = distinctWithin(vKnots_, v0_, v1_);
+  uBreaks_ = distinctKnots(uKnots_, u0_, u1_);
+  vBreaks_ = distinctKnots(vKnots_, v0_, v1_);
 }
 
 double SurfaceEvaluator::wrapU(double u) const {
@@ -110,7 +58,7 @@ IsoVCurve SurfaceEvaluator::isoV(double v) const {
   v = std::clamp(v, v0_, v1_);
   IsoVCurve line;
   line.v = v;
-  double N[kMaxDegree + 1], dN[kMaxDegree + 1];
+  double N[kMaxBSplineDegree + 1], dN[kMaxBSplineDegree + 1];
   const int span = findSpan(vKnots_, nv_, vDegree_, v);
   basisFunctions(vKnots_, vDegree_, span, v, N, dN);
   line.points.assign(static_cast<std::size_t>(nu_), Vec4::Zero());
@@ -129,12 +77,16 @@ IsoVCurve SurfaceEvaluator::isoV(double v) const {
   return line;
 }
 
-SurfacePoint SurfaceEvaluator::eval(const IsoVCurve& line, double u) const {
+int SurfaceEvaluator::uBasis(double u, double* N, double* dN) const {
   u = wrapU(u);
-  double N[kMaxDegree + 1], dN[kMaxDegree + 1];
   const int span = findSpan(uKnots_, nu_, uDegree_, u);
   basisFunctions(uKnots_, uDegree_, span, u, N, dN);
-  const int first = span - uDegree_;
+  return span - uDegree_;
+}
+
+SurfacePoint SurfaceEvaluator::eval(const IsoVCurve& line, double u) const {
+  double N[kMaxBSplineDegree + 1], dN[kMaxBSplineDegree + 1];
+  const int first = uBasis(u, N, dN);
   Vec4 a = Vec4::Zero(), au = Vec4::Zero(), av = Vec4::Zero();
   for (int k = 0; k <= uDegree_; ++k) {
     const Vec4& c = line.points[static_cast<std::size_t>(first + k)];
@@ -151,11 +103,8 @@ SurfacePoint SurfaceEvaluator::eval(const IsoVCurve& line, double u) const {
 }
 
 Vec3 SurfaceEvaluator::point(const IsoVCurve& line, double u) const {
-  u = wrapU(u);
-  double N[kMaxDegree + 1], dN[kMaxDegree + 1];
-  const int span = findSpan(uKnots_, nu_, uDegree_, u);
-  basisFunctions(uKnots_, uDegree_, span, u, N, dN);
-  const int first = span - uDegree_;
+  double N[kMaxBSplineDegree + 1], dN[kMaxBSplineDegree + 1];
+  const int first = uBasis(u, N, dN);
   Vec4 a = Vec4::Zero();
   for (int k = 0; k <= uDegree_; ++k) a += N[k] * line.points[static_cast<std::size_t>(first + k)];
   return a.head<3>() / a[3];

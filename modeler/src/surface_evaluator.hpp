@@ -52,6 +52,8 @@ class SurfaceEvaluator {
 
  private:
   double wrapU(double u) const;
+  // The u-basis functions and derivatives at u (wrapped); returns the first pole's index.
+  int uBasis(double u, double* N, double* dN) const;
 
   int uDegree_ = 0, vDegree_ = 0;
   int nu_ = 0, nv_ = 0;                 // pole counts

@@ -1,10 +1,5 @@
 #include "bodymodel/sweep.hpp"
 
-#include <TColStd_Array1OfInteger.hxx>
-#include <TColStd_Array1OfReal.hxx>
-#include <TColgp_Array2OfPnt.hxx>
-#include <BSplCLib.hxx>
-#include <math_Matrix.hxx>
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
@@ -12,12 +7,14 @@
 #include <cmath>
 
 #include "bodymodel/arc_length.hpp"
+#include "bodymodel/bspline_basis.hpp"
 #include "bodymodel/error.hpp"
+#include "occ_geometry.hpp"
 
 namespace bodymodel {
 namespace {
 
-Point3 toPoint(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
+using detail::toPoint;
 Point3 at(const Geom_BSplineCurve& c, double t) { return toPoint(c.Value(t)); }
 double frac(double x) { return x - std::floor(x); }
 
@@ -244,41 +241,11 @@ SectionShape sampleSection(const FairedCurve& s, const Frame& f, const Point3& d
   return shape;
 }
 
-// Dense basis matrix of a cubic B-spline: periodic on [0,1) with `poles` uniform spans, or
-// clamped on [0,1] with the distinct knots `clampedKnots` (0 and 1 included).
-Eigen::MatrixXd basisMatrix(const std::vector<double>& params, int poles, bool periodic,
-                            const std::vector<double>& clampedKnots = {}) {
-  const int p = 3;
-  TColStd_Array1OfReal flat(1, poles + p + 1 + (periodic ? p : 0));
-  if (periodic) {
-    for (int j = 0; j < poles + 2 * p + 1; ++j) flat(j + 1) = double(j - p) / poles;
-  } else {
-    int f = 1;
-    for (std::size_t k = 0; k < clampedKnots.size(); ++k) {
-      const int mult = (k == 0 || k + 1 == clampedKnots.size()) ? p + 1 : 1;
-      for (int r = 0; r < mult; ++r) flat(f++) = clampedKnots[k];
-    }
-  }
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(params.size()), poles);
-  math_Matrix values(1, 1, 1, p + 1);
-  for (std::size_t i = 0; i < params.size(); ++i) {
-    int first = 0;
-    BSplCLib::EvalBsplineBasis(0, p + 1, flat, params[i], first, values);
-    for (int a = 0; a <= p; ++a) {
-      int pole = first - 1 + a;
-      if (periodic) pole = ((pole % poles) + poles) % poles;
-      b(static_cast<Eigen::Index>(i), pole) += values(1, a + 1);
-    }
-  }
-  return b;
-}
-
 // Knots along the body: `spans` uniform spans, plus enough knots inside every interval
 // between two sections that each section can be reproduced on its own (dense sections at
 // the head would otherwise share spans).
 std::vector<double> alongKnots(int spans, const std::vector<double>& stations) {
-  std::vector<double> knots;
-  for (int k = 0; k <= spans; ++k) knots.push_back(double(k) / spans);
+  std::vector<double> knots = uniformBreaks(spans);
   for (std::size_t k = 1; k < stations.size(); ++k) {
     const double a = stations[k - 1], b = stations[k];
     const auto inside = std::count_if(knots.begin(), knots.end(), [&](double t) { return t > a && t < b; });
@@ -288,27 +255,6 @@ std::vector<double> alongKnots(int spans, const std::vector<double>& stations) {
   std::sort(knots.begin(), knots.end());
   knots.erase(std::unique(knots.begin(), knots.end(), [](double x, double y) { return y - x < 1e-7; }), knots.end());
   return knots;
-}
-
-Handle(Geom_BSplineSurface) makeSurface(const std::array<Eigen::MatrixXd, 3>& poles, int nu, const std::vector<double>& vKnotValues) {
-  const int nv = static_cast<int>(vKnotValues.size()) + 2;
-  TColgp_Array2OfPnt grid(1, nu, 1, nv);
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) grid(i + 1, j + 1) = gp_Pnt(poles[0](j, i), poles[1](j, i), poles[2](j, i));
-  TColStd_Array1OfReal uKnots(1, nu + 1);
-  TColStd_Array1OfInteger uMults(1, nu + 1);
-  for (int k = 0; k <= nu; ++k) {
-    uKnots(k + 1) = double(k) / nu;
-    uMults(k + 1) = 1;
-  }
-  const int count = static_cast<int>(vKnotValues.size());
-  TColStd_Array1OfReal vKnots(1, count);
-  TColStd_Array1OfInteger vMults(1, count);
-  for (int k = 0; k < count; ++k) {
-    vKnots(k + 1) = vKnotValues[static_cast<std::size_t>(k)];
-    vMults(k + 1) = (k == 0 || k == count - 1) ? 4 : 1;
-  }
-  return new Geom_BSplineSurface(grid, uKnots, vKnots, uMults, vMults, 3, 3, true, false);
 }
 
 }  // namespace
@@ -492,9 +438,10 @@ BodySurface sweepSurface(const CurveSet& set, const SweepOptions& o) {
     nv = std::min<int>(nv, static_cast<int>(rCount / 2));
     // Rebuild takes exactly the asked counts; the automatic fit adds knots between dense sections.
     const std::vector<double> vKnots = automatic ? alongKnots(nv - 3, result.stations) : alongKnots(nv - 3, {});
-    const int poleRows = static_cast<int>(vKnots.size()) + 2;
-    const Eigen::MatrixXd bu = basisMatrix(us, nu, true);
-    const Eigen::MatrixXd bv = basisMatrix(rows, poleRows, false, vKnots);
+    const BSplineBasis basisU = BSplineBasis::uniformPeriodic(nu, 3), basisV = BSplineBasis::clamped(vKnots, 3);
+    const int poleRows = basisV.poles;
+    const Eigen::MatrixXd bu = basisU.matrix(us);
+    const Eigen::MatrixXd bv = basisV.matrix(rows);
     const Eigen::LDLT<Eigen::MatrixXd> solveU(bu.transpose() * bu);
     const Eigen::MatrixXd bvInner = bv.middleCols(1, poleRows - 2);
     const Eigen::LDLT<Eigen::MatrixXd> solveV(bvInner.transpose() * bvInner);
@@ -519,7 +466,7 @@ BodySurface sweepSurface(const CurveSet& set, const SweepOptions& o) {
     }
     uError = std::sqrt(du2.maxCoeff());
     totalError = std::sqrt(dt2.maxCoeff());
-    result.surface = makeSurface(poles, nu, vKnots);
+    result.surface = detail::makeOccSurface(basisU, basisV, poles);
     result.controlPointsAround = nu;
     result.controlPointsAlong = poleRows;
     result.gridFitMaxMm = totalError;
