@@ -7,15 +7,15 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <numeric>
 
 #include "bodymodel/body_frame.hpp"
 #include "bodymodel/curve_cleaning.hpp"
+#include "curve_model_steps.hpp"
+#include "occ_geometry.hpp"
 
 namespace bodymodel {
+namespace detail {
 namespace {
-
-Point3 toPoint(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
 
 std::string where(const SourceLocation& s) { return s.empty() ? std::string("?") : s.str(); }
 
@@ -40,43 +40,118 @@ long nameNumber(const std::string& name) {
   return std::strtol(&*digit, nullptr, 10);
 }
 
-// Fits a faired curve to `f.points` (body frame), with optional extra anchor points that are
-// not digitized points (the rail contacts of a section), and fills in the fairing figures of
-// the digitized points alone.
-void fitCurve(FairedCurve& f, bool closed, const std::vector<std::pair<Point3, double>>& anchors, const CurveModelOptions& o) {
-  std::vector<Point3> pts;
-  std::vector<bool> real;
-  for (const auto& p : f.points) pts.push_back(p.position), real.push_back(true);
-  std::vector<double> weights(pts.size(), 1.0);
-  if (!anchors.empty() && f.curve) {
-    // Insert each anchor where its parameter falls among the points' parameters.
-    std::vector<double> params;
-    for (const Point3& p : pts) {
-      double guess = 0.0, best = 1e300;
-      for (int i = 0; i < 200; ++i) {
-        const double d = (toPoint(f.curve->Value(i / 200.0)) - p).squaredNorm();
-        if (d < best) best = d, guess = i / 200.0;
-      }
-      const double t = closestParameter(*f.curve, p, guess);
-      params.push_back(t - std::floor(t));
-    }
-    for (const auto& [point, parameter] : anchors) {
-      std::size_t at = params.size();
-      for (std::size_t i = 1; i < params.size(); ++i)
-        if (params[i - 1] <= parameter && parameter < params[i]) at = i;
-      params.insert(params.begin() + static_cast<std::ptrdiff_t>(at), parameter);
-      pts.insert(pts.begin() + static_cast<std::ptrdiff_t>(at), point);
-      real.insert(real.begin() + static_cast<std::ptrdiff_t>(at), false);
-      weights.insert(weights.begin() + static_cast<std::ptrdiff_t>(at), kAnchorWeight);
-    }
+// ---- step 1: classify ----------------------------------------------------------------------
+
+// Names, role, cleaning and the point-count checks of one non-empty curve.
+ClassifiedCurve classifyCurve(const DigitizedCurve& original, const CurveModelOptions& o, int& unnamed, Warnings& warnings) {
+  ClassifiedCurve w;
+  w.curve = original;
+  DigitizedCurve& c = w.curve;
+  if (c.source.empty()) c.source = c.points.front().source;
+  if (c.name.empty()) c.name = fmt::format("curve {}", ++unnamed);
+  if (const auto it = o.roles.find(original.name); it != o.roles.end()) c.role = it->second;
+  else if (c.role == CurveRole::Unknown) c.role = roleFromName(c.name);
+  w.rawGapMm = (c.points.back().position - c.points.front().position).norm();
+  const double rawLength = polylineLength(c.points, false);
+  w.closed = c.role == CurveRole::Section || (c.role == CurveRole::Unknown && w.rawGapMm < o.closedGapFraction * rawLength);
+  removeDuplicatePoints(c, o.duplicateDistanceMm, w.closed, warnings);
+  if (c.points.size() < 2)
+    throwInputError(c.source, fmt::format("curve '{}' is made only of repeated points; expected a traced curve", c.name));
+  removeStylusSlips(c, o.slipDistanceMm, w.closed, warnings);
+  if (c.role == CurveRole::Unknown) c.role = w.closed ? CurveRole::Section : CurveRole::Rail;
+  if (c.role == CurveRole::Section && c.points.size() < o.minSectionPoints)
+    throwInputError(c.source, fmt::format("section '{}' has {} points; expected at least {} points around a cross-section",
+                                          c.name, c.points.size(), o.minSectionPoints));
+  if (isRail(c.role) && c.points.size() < 4)
+    throwInputError(c.source, fmt::format("rail '{}' has {} points; expected at least 4 along the body", c.name, c.points.size()));
+  return w;
+}
+
+// ---- step 2: pick the rails ----------------------------------------------------------------
+
+void checkRailAndSectionCounts(const std::vector<ClassifiedCurve>& work, const RailChoice& choice,
+                               const std::vector<std::size_t>& rails, const SourceLocation& firstSource) {
+  const auto& sections = choice.sections;
+  if (rails.empty())
+    throwInputError(firstSource, fmt::format("no rails: the session has {} closed curves and no open one; expected two open "
+                                             "rails (dorsal and ventral edges)", sections.size()));
+  if (rails.size() == 1)
+    throwInputError(work[rails[0]].curve.source, fmt::format("only one rail ('{}'); expected two open rails (dorsal and ventral edges)",
+                                                             work[rails[0]].curve.name));
+  if (rails.size() > 2) {
+    const auto& c = work[rails[2]].curve;
+    throwInputError(c.source, fmt::format("a third rail '{}'; expected exactly two open curves, the dorsal and ventral rails "
+                                          "(the others are '{}' at {} and '{}' at {})",
+                                          c.name, work[rails[0]].curve.name, where(work[rails[0]].curve.source),
+                                          work[rails[1]].curve.name, where(work[rails[1]].curve.source)));
   }
-  const CurveFit fit = closed ? fitClosedCurve(pts, o.fit, weights) : fitOpenCurve(pts, o.fit, weights);
+  if (sections.size() < 2)
+    throwInputError(sections.empty() ? firstSource : work[sections[0]].curve.source,
+                    fmt::format("{} section(s) found; expected at least 2 closed cross-sections", sections.size()));
+}
+
+// Mean of a curve's points along the `up` direction.
+double meanAlong(const DigitizedCurve& c, const Eigen::Vector3d& up) {
+  double s = 0;
+  for (const auto& p : c.points) s += p.position.dot(up);
+  return s / c.points.size();
+}
+
+// ---- step 5: place a section ---------------------------------------------------------------
+
+// Parameter in [0,1) of the point of a periodic curve closest to p: the best of 200 samples,
+// refined by Newton steps.
+double periodicParameterOf(const Geom_BSplineCurve& curve, const Point3& p) {
+  double guess = 0.0, best = 1e300;
+  for (int i = 0; i < 200; ++i) {
+    const double d = (toPoint(curve.Value(i / 200.0)) - p).squaredNorm();
+    if (d < best) best = d, guess = i / 200.0;
+  }
+  const double t = closestParameter(curve, p, guess);
+  return t - std::floor(t);
+}
+
+// A point to fit with its weight and whether it was digitized (else an anchor).
+struct FitPoints {
+  std::vector<Point3> points;
+  std::vector<bool> digitized;
+  std::vector<double> weights;
+};
+
+// The curve's digitized points, with each anchor (point, parameter) inserted where its
+// parameter falls among the points' closest parameters on the current curve.
+FitPoints withAnchors(const FairedCurve& f, const std::vector<std::pair<Point3, double>>& anchors) {
+  FitPoints in;
+  for (const auto& p : f.points) in.points.push_back(p.position), in.digitized.push_back(true);
+  in.weights.assign(in.points.size(), 1.0);
+  if (anchors.empty() || !f.curve) return in;
+  std::vector<double> params;
+  for (const Point3& p : in.points) params.push_back(periodicParameterOf(*f.curve, p));
+  for (const auto& [point, parameter] : anchors) {
+    std::size_t at = params.size();
+    for (std::size_t i = 1; i < params.size(); ++i)
+      if (params[i - 1] <= parameter && parameter < params[i]) at = i;
+    const auto offset = static_cast<std::ptrdiff_t>(at);
+    params.insert(params.begin() + offset, parameter);
+    in.points.insert(in.points.begin() + offset, point);
+    in.digitized.insert(in.digitized.begin() + offset, false);
+    in.weights.insert(in.weights.begin() + offset, kAnchorWeight);
+  }
+  return in;
+}
+
+// Fits a faired curve to `f.points` (body frame), with optional anchor points that are not
+// digitized points (the rail contacts of a section), and fills in the fairing figures of the
+// digitized points alone.
+void fitCurve(FairedCurve& f, bool closed, const std::vector<std::pair<Point3, double>>& anchors, const CurveModelOptions& o) {
+  const FitPoints in = withAnchors(f, anchors);
+  const CurveFit fit = closed ? fitClosedCurve(in.points, o.fit, in.weights) : fitOpenCurve(in.points, o.fit, in.weights);
   f.curve = fit.curve;
   double sum = 0.0;
   std::size_t count = 0, index = 0;
   f.fairMaxMm = 0.0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (!real[i]) continue;
+  for (std::size_t i = 0; i < in.points.size(); ++i) {
+    if (!in.digitized[i]) continue;
     const double d = fit.distances[i];
     sum += d * d;
     ++count;
@@ -91,21 +166,6 @@ void fitCurve(FairedCurve& f, bool closed, const std::vector<std::pair<Point3, d
   f.lengthMm = GCPnts_AbscissaPoint::Length(adaptor);
 }
 
-FairedCurve fair(DigitizedCurve curve, bool closed, const Eigen::Isometry3d& toBody, double rawGap, const CurveModelOptions& o) {
-  FairedCurve f;
-  f.name = curve.name;
-  f.role = curve.role;
-  f.source = curve.source;
-  f.closureGapMm = rawGap;
-  for (auto& p : curve.points) {
-    p.position = toBody * p.position;
-    if (p.stylus.squaredNorm() > 0) p.stylus = toBody.linear() * p.stylus;
-  }
-  f.points = std::move(curve.points);
-  fitCurve(f, closed, {}, o);
-  return f;
-}
-
 void warnIfRough(const FairedCurve& f, const CurveModelOptions& o, Warnings& warnings) {
   if (f.fairRmsMm > o.digitizerToleranceMm)
     warnings.push_back({f.source, fmt::format("'{}': fairing RMS {:.3f} mm exceeds the digitizer tolerance {:.3f} mm; "
@@ -113,8 +173,126 @@ void warnIfRough(const FairedCurve& f, const CurveModelOptions& o, Warnings& war
                                               f.name, f.fairRmsMm, o.digitizerToleranceMm)});
 }
 
-// Closest approach of a section to a rail: dense samples, then alternating projections.
-RailContact contact(const FairedCurve& section, const FairedCurve& rail) {
+// How far the rail crossing lies from the polyline of the section's own points.
+void traceGap(const FairedCurve& section, RailContact& c) {
+  const auto& pts = section.points;
+  c.traceGapMm = 1e300;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Point3& a = pts[i].position;
+    const Point3& b = pts[(i + 1) % pts.size()].position;
+    const Point3 ab = b - a;
+    const double t = std::clamp((c.point - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    const double d = (a + t * ab - c.point).norm();
+    if (d < c.traceGapMm) {
+      c.traceGapMm = d;
+      c.spacingMm = ab.norm();
+    }
+  }
+}
+
+// The section's trace must pass within the rail-contact distance (plus half its point spacing
+// there) of both rail crossings.
+void checkTraceMeetsRails(FairedCurve& s, const CurveModelOptions& o) {
+  for (const auto& [c, railName] : {std::pair{&s.dorsal, "dorsal"}, std::pair{&s.ventral, "ventral"}}) {
+    traceGap(s, *c);
+    if (c->traceGapMm > o.railContactMm + 0.5 * c->spacingMm)
+      throwInputError(s.source, fmt::format("section '{}' passes {:.2f} mm from the {} rail; expected its points to meet the rail "
+                                            "within {:.2f} mm (plus half the {:.2f} mm point spacing there)",
+                                            s.name, c->traceGapMm, railName, o.railContactMm, c->spacingMm));
+  }
+}
+
+// Centre of a section for angles around the body axis: the midpoint of its rail contacts.
+Point3 axisPoint(const FairedCurve& s) { return 0.5 * (s.dorsal.point + s.ventral.point); }
+// Angle of p around the body axis through `centre`, 0 = dorsal, toward +y positive.
+double angleAround(const Point3& centre, const Point3& p) { return std::atan2(p.y() - centre.y(), p.z() - centre.z()); }
+constexpr int kAngleSamples = 720;  // samples of a section for angles around the axis
+
+// ---- step 6: order and crossings -----------------------------------------------------------
+
+// x of a section as a function of the angle around the body axis, in `bins` bins (NaN where
+// the section has no sample). Used to tell whether two sections cross.
+std::vector<double> xByAngle(const FairedCurve& s, int bins) {
+  const Point3 centre = axisPoint(s);
+  std::vector<double> sum(bins, 0.0), count(bins, 0.0);
+  for (int i = 0; i < kAngleSamples; ++i) {
+    const Point3 p = toPoint(s.curve->Value(double(i) / kAngleSamples));
+    int b = static_cast<int>(std::floor((angleAround(centre, p) + M_PI) / (2 * M_PI) * bins));
+    b = std::clamp(b, 0, bins - 1);
+    sum[b] += p.x();
+    count[b] += 1;
+  }
+  std::vector<double> x(bins, std::nan(""));
+  for (int b = 0; b < bins; ++b)
+    if (count[b] > 0) x[b] = sum[b] / count[b];
+  return x;
+}
+
+}  // namespace
+
+ClassifiedCurves classifyCurves(const DigitizedSession& session, const CurveModelOptions& o, Warnings& warnings) {
+  ClassifiedCurves out;
+  int unnamed = 0;
+  for (const DigitizedCurve& original : session.curves) {
+    if (original.points.empty()) continue;
+    if (out.firstSource.empty()) out.firstSource = original.source.empty() ? original.points.front().source : original.source;
+    out.curves.push_back(classifyCurve(original, o, unnamed, warnings));
+  }
+  if (out.curves.empty()) throwInputError(out.firstSource, "the session holds no points; expected two rails and the sections");
+  return out;
+}
+
+RailChoice pickRails(std::vector<ClassifiedCurve>& work, const CurveModelOptions& o, const SourceLocation& firstSource) {
+  RailChoice choice;
+  std::vector<std::size_t> rails;
+  for (std::size_t i = 0; i < work.size(); ++i) (isRail(work[i].curve.role) ? rails : choice.sections).push_back(i);
+  checkRailAndSectionCounts(work, choice, rails, firstSource);
+  choice.dorsal = rails[0];
+  choice.ventral = rails[1];
+  const CurveRole r0 = work[rails[0]].curve.role, r1 = work[rails[1]].curve.role;
+  if (r0 == r1 && r0 != CurveRole::Rail)
+    throwInputError(work[rails[1]].curve.source, fmt::format("rails '{}' and '{}' are both named {}; expected one dorsal and one ventral",
+                                                             work[rails[0]].curve.name, work[rails[1]].curve.name, toString(r0)));
+  if (r0 == CurveRole::VentralRail || r1 == CurveRole::DorsalRail) {
+    std::swap(choice.dorsal, choice.ventral);
+  } else if (r0 == CurveRole::Rail && r1 == CurveRole::Rail && o.up) {
+    if (meanAlong(work[rails[1]].curve, *o.up) > meanAlong(work[rails[0]].curve, *o.up)) std::swap(choice.dorsal, choice.ventral);
+  }
+  work[choice.dorsal].curve.role = CurveRole::DorsalRail;
+  work[choice.ventral].curve.role = CurveRole::VentralRail;
+  return choice;
+}
+
+BodyFrameFit orientRails(ClassifiedCurve& dorsal, ClassifiedCurve& ventral, const CurveModelOptions& o,
+                         const SourceLocation& firstSource, Warnings& warnings) {
+  const BodyFrameFit frame = findBodyFrame(positions(dorsal.curve), positions(ventral.curve), o.snout);
+  if (frame.reverseDorsal) std::reverse(dorsal.curve.points.begin(), dorsal.curve.points.end());
+  if (frame.reverseVentral) std::reverse(ventral.curve.points.begin(), ventral.curve.points.end());
+  if (frame.lengthMm < 30.0 || frame.lengthMm > 3000.0)
+    warnings.push_back({firstSource, fmt::format("the body is {:.1f} mm long; are the units right (mm, cm or in)?", frame.lengthMm)});
+  for (auto [gap, end] : {std::pair{frame.snoutGapMm, "snout"}, std::pair{frame.tailGapMm, "tail"}})
+    if (gap > 2 * o.railContactMm)
+      warnings.push_back({dorsal.curve.source, fmt::format("the rails end {:.2f} mm apart at the {}; expected them to meet", gap, end)});
+  return frame;
+}
+
+FairedCurve fairCurve(const ClassifiedCurve& c, const Eigen::Isometry3d& toBody, const CurveModelOptions& o) {
+  FairedCurve f;
+  f.name = c.curve.name;
+  f.role = c.curve.role;
+  f.source = c.curve.source;
+  f.closureGapMm = c.rawGapMm;
+  f.points = c.curve.points;
+  for (auto& p : f.points) {
+    p.position = toBody * p.position;
+    if (p.stylus.squaredNorm() > 0) p.stylus = toBody.linear() * p.stylus;
+  }
+  fitCurve(f, c.closed, {}, o);
+  return f;
+}
+
+RailContact railContact(const FairedCurve& section, const FairedCurve& rail) {
+  // Dense samples, then alternating projections.
   constexpr int kSectionSamples = 256, kRailSamples = 2048;
   double bestD = 1e300, bestS = 0, bestR = 0;
   std::vector<Point3> railPts(kRailSamples + 1);
@@ -139,51 +317,11 @@ RailContact contact(const FairedCurve& section, const FairedCurve& rail) {
   return c;
 }
 
-// How far the rail crossing lies from the polyline of the section's own points.
-void traceGap(const FairedCurve& section, RailContact& c) {
-  const auto& pts = section.points;
-  c.traceGapMm = 1e300;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    const Point3& a = pts[i].position;
-    const Point3& b = pts[(i + 1) % pts.size()].position;
-    const Point3 ab = b - a;
-    const double t = std::clamp((c.point - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-    const double d = (a + t * ab - c.point).norm();
-    if (d < c.traceGapMm) {
-      c.traceGapMm = d;
-      c.spacingMm = ab.norm();
-    }
-  }
-}
-
-// x of a section as a function of the angle around the body axis, in `bins` bins (NaN where
-// the section has no sample). Used to tell whether two sections cross.
-std::vector<double> xByAngle(const FairedCurve& s, int bins) {
-  const Point3 centre = 0.5 * (s.dorsal.point + s.ventral.point);
-  std::vector<double> sum(bins, 0.0), count(bins, 0.0);
-  constexpr int kSamples = 720;
-  for (int i = 0; i < kSamples; ++i) {
-    const Point3 p = toPoint(s.curve->Value(double(i) / kSamples));
-    const double angle = std::atan2(p.y() - centre.y(), p.z() - centre.z());  // 0 = dorsal
-    int b = static_cast<int>(std::floor((angle + M_PI) / (2 * M_PI) * bins));
-    b = std::clamp(b, 0, bins - 1);
-    sum[b] += p.x();
-    count[b] += 1;
-  }
-  std::vector<double> x(bins, std::nan(""));
-  for (int b = 0; b < bins; ++b)
-    if (count[b] > 0) x[b] = sum[b] / count[b];
-  return x;
-}
-
-// Winding number of a section around the body axis through its rail contacts.
 int windingAroundAxis(const FairedCurve& s) {
-  const Point3 centre = 0.5 * (s.dorsal.point + s.ventral.point);
-  constexpr int kSamples = 720;
+  const Point3 centre = axisPoint(s);
   double total = 0.0, previous = 0.0;
-  for (int i = 0; i <= kSamples; ++i) {
-    const Point3 p = toPoint(s.curve->Value(double(i % kSamples) / kSamples));
-    const double angle = std::atan2(p.y() - centre.y(), p.z() - centre.z());
+  for (int i = 0; i <= kAngleSamples; ++i) {
+    const double angle = angleAround(centre, toPoint(s.curve->Value(double(i % kAngleSamples) / kAngleSamples)));
     if (i > 0) {
       double step = angle - previous;
       if (step > M_PI) step -= 2 * M_PI;
@@ -195,165 +333,83 @@ int windingAroundAxis(const FairedCurve& s) {
   return static_cast<int>(std::lround(total / (2 * M_PI)));
 }
 
-}  // namespace
-
-CurveSet buildCurveSet(const DigitizedSession& session, const CurveModelOptions& o) {
-  CurveSet set;
-  set.warnings = session.warnings;
-
-  struct Work {
-    DigitizedCurve curve;
-    bool closed = false;
-    double rawGap = 0.0;
-  };
-  std::vector<Work> work;
-  SourceLocation firstSource;
-  int unnamed = 0;
-  for (const DigitizedCurve& original : session.curves) {
-    if (original.points.empty()) continue;
-    Work w;
-    w.curve = original;
-    DigitizedCurve& c = w.curve;
-    if (firstSource.empty()) firstSource = c.source.empty() ? c.points.front().source : c.source;
-    if (c.source.empty()) c.source = c.points.front().source;
-    if (c.name.empty()) c.name = fmt::format("curve {}", ++unnamed);
-    if (const auto it = o.roles.find(original.name); it != o.roles.end()) c.role = it->second;
-    else if (c.role == CurveRole::Unknown) c.role = roleFromName(c.name);
-    w.rawGap = (c.points.back().position - c.points.front().position).norm();
-    const double rawLength = polylineLength(c.points, false);
-    w.closed = c.role == CurveRole::Section || (c.role == CurveRole::Unknown && w.rawGap < o.closedGapFraction * rawLength);
-    removeDuplicatePoints(c, o.duplicateDistanceMm, w.closed, set.warnings);
-    if (c.points.size() < 2)
-      throwInputError(c.source, fmt::format("curve '{}' is made only of repeated points; expected a traced curve", c.name));
-    removeStylusSlips(c, o.slipDistanceMm, w.closed, set.warnings);
-    if (c.role == CurveRole::Unknown) c.role = w.closed ? CurveRole::Section : CurveRole::Rail;
-    if (c.role == CurveRole::Section && c.points.size() < o.minSectionPoints)
-      throwInputError(c.source, fmt::format("section '{}' has {} points; expected at least {} points around a cross-section",
-                                            c.name, c.points.size(), o.minSectionPoints));
-    if (isRail(c.role) && c.points.size() < 4)
-      throwInputError(c.source, fmt::format("rail '{}' has {} points; expected at least 4 along the body", c.name, c.points.size()));
-    work.push_back(std::move(w));
+FairedCurve placeSection(const ClassifiedCurve& section, const CurveSet& rails, const CurveModelOptions& o, Warnings& warnings) {
+  FairedCurve s = fairCurve(section, rails.digitizerToBody, o);
+  s.dorsal = railContact(s, rails.dorsalRail);
+  s.ventral = railContact(s, rails.ventralRail);
+  checkTraceMeetsRails(s, o);
+  // Refit through the rail crossings so that the curve network intersects, as a sweep
+  // needs; a faired curve alone cuts the corner at a sharp keel or across the closure gap.
+  for (int round = 0; round < 2; ++round) {
+    fitCurve(s, true, {{s.dorsal.point, s.dorsal.sectionParameter}, {s.ventral.point, s.ventral.sectionParameter}}, o);
+    s.dorsal = railContact(s, rails.dorsalRail);
+    s.ventral = railContact(s, rails.ventralRail);
   }
-  if (work.empty()) throwInputError(firstSource, "the session holds no points; expected two rails and the sections");
+  traceGap(s, s.dorsal);
+  traceGap(s, s.ventral);
+  warnIfRough(s, o, warnings);
+  s.stationMm = 0.5 * (s.dorsal.point.x() + s.ventral.point.x());
+  if (std::abs(windingAroundAxis(s)) != 1)
+    throwInputError(s.source, fmt::format("section '{}' does not go once around the body between the rails; expected a closed "
+                                          "loop around the body axis", s.name));
+  return s;
+}
 
-  // Rails.
-  std::vector<std::size_t> rails, sections;
-  for (std::size_t i = 0; i < work.size(); ++i) (isRail(work[i].curve.role) ? rails : sections).push_back(i);
-  if (rails.empty())
-    throwInputError(firstSource, fmt::format("no rails: the session has {} closed curves and no open one; expected two open "
-                                             "rails (dorsal and ventral edges)", sections.size()));
-  if (rails.size() == 1)
-    throwInputError(work[rails[0]].curve.source, fmt::format("only one rail ('{}'); expected two open rails (dorsal and ventral edges)",
-                                                             work[rails[0]].curve.name));
-  if (rails.size() > 2) {
-    const auto& c = work[rails[2]].curve;
-    throwInputError(c.source, fmt::format("a third rail '{}'; expected exactly two open curves, the dorsal and ventral rails "
-                                          "(the others are '{}' at {} and '{}' at {})",
-                                          c.name, work[rails[0]].curve.name, where(work[rails[0]].curve.source),
-                                          work[rails[1]].curve.name, where(work[rails[1]].curve.source)));
-  }
-  if (sections.size() < 2)
-    throwInputError(sections.empty() ? firstSource : work[sections[0]].curve.source,
-                    fmt::format("{} section(s) found; expected at least 2 closed cross-sections", sections.size()));
-  std::size_t dorsalIndex = rails[0], ventralIndex = rails[1];
-  {
-    const CurveRole r0 = work[rails[0]].curve.role, r1 = work[rails[1]].curve.role;
-    if (r0 == r1 && r0 != CurveRole::Rail)
-      throwInputError(work[rails[1]].curve.source, fmt::format("rails '{}' and '{}' are both named {}; expected one dorsal and one ventral",
-                                                               work[rails[0]].curve.name, work[rails[1]].curve.name, toString(r0)));
-    if (r0 == CurveRole::VentralRail || r1 == CurveRole::DorsalRail) {
-      std::swap(dorsalIndex, ventralIndex);
-    } else if (r0 == CurveRole::Rail && r1 == CurveRole::Rail && o.up) {
-      auto meanUp = [&](std::size_t i) {
-        double s = 0;
-        for (const auto& p : work[i].curve.points) s += p.position.dot(*o.up);
-        return s / work[i].curve.points.size();
-      };
-      if (meanUp(rails[1]) > meanUp(rails[0])) std::swap(dorsalIndex, ventralIndex);
+void orderSections(std::vector<FairedCurve>& sections) {
+  std::stable_sort(sections.begin(), sections.end(), [](const FairedCurve& a, const FairedCurve& b) { return a.stationMm < b.stationMm; });
+}
+
+void checkSectionNumbers(const std::vector<FairedCurve>& sections) {
+  std::vector<long> numbers;
+  for (const auto& s : sections) numbers.push_back(nameNumber(s.name));
+  const bool allNumbered = std::all_of(numbers.begin(), numbers.end(), [](long n) { return n >= 0; });
+  if (!allNumbered || numbers.size() < 3) return;
+  const bool increasing = numbers.back() > numbers.front();
+  for (std::size_t k = 1; k < numbers.size(); ++k)
+    if ((numbers[k] > numbers[k - 1]) != increasing || numbers[k] == numbers[k - 1]) {
+      const auto& s = sections[k];
+      throwInputError(s.source, fmt::format("section '{}' lies between '{}' and '{}' along the body (at x = {:.1f} mm); "
+                                            "expected the numbers in section names to follow the body from snout to tail",
+                                            s.name, sections[k - 1].name,
+                                            k + 1 < numbers.size() ? sections[k + 1].name : std::string("the tail"), s.stationMm));
     }
-  }
-  work[dorsalIndex].curve.role = CurveRole::DorsalRail;
-  work[ventralIndex].curve.role = CurveRole::VentralRail;
+}
 
-  // Body frame.
-  const BodyFrameFit frame = findBodyFrame(positions(work[dorsalIndex].curve), positions(work[ventralIndex].curve), o.snout);
-  if (frame.reverseDorsal) std::reverse(work[dorsalIndex].curve.points.begin(), work[dorsalIndex].curve.points.end());
-  if (frame.reverseVentral) std::reverse(work[ventralIndex].curve.points.begin(), work[ventralIndex].curve.points.end());
-  set.digitizerToBody = frame.digitizerToBody;
-  set.bodyLengthMm = frame.lengthMm;
-  if (frame.lengthMm < 30.0 || frame.lengthMm > 3000.0)
-    set.warnings.push_back({firstSource, fmt::format("the body is {:.1f} mm long; are the units right (mm, cm or in)?", frame.lengthMm)});
-  for (auto [gap, end] : {std::pair{frame.snoutGapMm, "snout"}, std::pair{frame.tailGapMm, "tail"}})
-    if (gap > 2 * o.railContactMm)
-      set.warnings.push_back({work[dorsalIndex].curve.source,
-                              fmt::format("the rails end {:.2f} mm apart at the {}; expected them to meet", gap, end)});
-
-  // Fairing in the body frame.
-  set.dorsalRail = fair(work[dorsalIndex].curve, false, set.digitizerToBody, work[dorsalIndex].rawGap, o);
-  set.ventralRail = fair(work[ventralIndex].curve, false, set.digitizerToBody, work[ventralIndex].rawGap, o);
-  warnIfRough(set.dorsalRail, o, set.warnings);
-  warnIfRough(set.ventralRail, o, set.warnings);
-  for (std::size_t i : sections) {
-    FairedCurve s = fair(work[i].curve, true, set.digitizerToBody, work[i].rawGap, o);
-    s.dorsal = contact(s, set.dorsalRail);
-    s.ventral = contact(s, set.ventralRail);
-    for (const auto& [c, railName] : {std::pair{&s.dorsal, "dorsal"}, std::pair{&s.ventral, "ventral"}}) {
-      traceGap(s, *c);
-      if (c->traceGapMm > o.railContactMm + 0.5 * c->spacingMm)
-        throwInputError(s.source, fmt::format("section '{}' passes {:.2f} mm from the {} rail; expected its points to meet the rail "
-                                              "within {:.2f} mm (plus half the {:.2f} mm point spacing there)",
-                                              s.name, c->traceGapMm, railName, o.railContactMm, c->spacingMm));
-    }
-    // Refit through the rail crossings so that the curve network intersects, as a sweep
-    // needs; a faired curve alone cuts the corner at a sharp keel or across the closure gap.
-    for (int round = 0; round < 2; ++round) {
-      fitCurve(s, true, {{s.dorsal.point, s.dorsal.sectionParameter}, {s.ventral.point, s.ventral.sectionParameter}}, o);
-      s.dorsal = contact(s, set.dorsalRail);
-      s.ventral = contact(s, set.ventralRail);
-    }
-    traceGap(s, s.dorsal);
-    traceGap(s, s.ventral);
-    warnIfRough(s, o, set.warnings);
-    s.stationMm = 0.5 * (s.dorsal.point.x() + s.ventral.point.x());
-    if (std::abs(windingAroundAxis(s)) != 1)
-      throwInputError(s.source, fmt::format("section '{}' does not go once around the body between the rails; expected a closed "
-                                            "loop around the body axis", s.name));
-    set.sections.push_back(std::move(s));
-  }
-
-  // Order snout -> tail, and check order against numbered names, and crossings.
-  std::stable_sort(set.sections.begin(), set.sections.end(),
-                   [](const FairedCurve& a, const FairedCurve& b) { return a.stationMm < b.stationMm; });
-  {
-    std::vector<long> numbers;
-    for (const auto& s : set.sections) numbers.push_back(nameNumber(s.name));
-    const bool allNumbered = std::all_of(numbers.begin(), numbers.end(), [](long n) { return n >= 0; });
-    if (allNumbered && numbers.size() >= 3) {
-      const bool increasing = numbers.back() > numbers.front();
-      for (std::size_t k = 1; k < numbers.size(); ++k)
-        if ((numbers[k] > numbers[k - 1]) != increasing || numbers[k] == numbers[k - 1]) {
-          const auto& s = set.sections[k];
-          throwInputError(s.source, fmt::format("section '{}' lies between '{}' and '{}' along the body (at x = {:.1f} mm); "
-                                                "expected the numbers in section names to follow the body from snout to tail",
-                                                s.name, set.sections[k - 1].name,
-                                                k + 1 < numbers.size() ? set.sections[k + 1].name : std::string("the tail"),
-                                                s.stationMm));
-        }
-    }
-  }
+void checkSectionsDoNotCross(const std::vector<FairedCurve>& sections) {
   constexpr int kBins = 48;
   std::vector<std::vector<double>> profiles;
-  for (const auto& s : set.sections) profiles.push_back(xByAngle(s, kBins));
-  for (std::size_t k = 1; k < set.sections.size(); ++k) {
+  for (const auto& s : sections) profiles.push_back(xByAngle(s, kBins));
+  for (std::size_t k = 1; k < sections.size(); ++k) {
     double lowest = 1e300;
     for (int b = 0; b < kBins; ++b)
       if (!std::isnan(profiles[k][b]) && !std::isnan(profiles[k - 1][b]))
         lowest = std::min(lowest, profiles[k][b] - profiles[k - 1][b]);
     if (lowest <= 0.0)
-      throwInputError(set.sections[k].source,
-                      fmt::format("section '{}' crosses section '{}' ({}); expected cross-sections that do not intersect",
-                                  set.sections[k].name, set.sections[k - 1].name, where(set.sections[k - 1].source)));
+      throwInputError(sections[k].source, fmt::format("section '{}' crosses section '{}' ({}); expected cross-sections that do not intersect",
+                                                      sections[k].name, sections[k - 1].name, where(sections[k - 1].source)));
   }
+}
+
+}  // namespace detail
+
+CurveSet buildCurveSet(const DigitizedSession& session, const CurveModelOptions& o) {
+  using namespace detail;
+  CurveSet set;
+  set.warnings = session.warnings;
+  ClassifiedCurves classified = classifyCurves(session, o, set.warnings);
+  std::vector<ClassifiedCurve>& curves = classified.curves;
+  const RailChoice rails = pickRails(curves, o, classified.firstSource);
+  const BodyFrameFit frame = orientRails(curves[rails.dorsal], curves[rails.ventral], o, classified.firstSource, set.warnings);
+  set.digitizerToBody = frame.digitizerToBody;
+  set.bodyLengthMm = frame.lengthMm;
+  set.dorsalRail = fairCurve(curves[rails.dorsal], set.digitizerToBody, o);
+  set.ventralRail = fairCurve(curves[rails.ventral], set.digitizerToBody, o);
+  warnIfRough(set.dorsalRail, o, set.warnings);
+  warnIfRough(set.ventralRail, o, set.warnings);
+  for (std::size_t i : rails.sections) set.sections.push_back(placeSection(curves[i], set, o, set.warnings));
+  orderSections(set.sections);
+  checkSectionNumbers(set.sections);
+  checkSectionsDoNotCross(set.sections);
   return set;
 }
 
