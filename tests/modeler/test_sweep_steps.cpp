@@ -1,0 +1,109 @@
+// The sweep's steps one at a time (modeler/src/sweep_steps.hpp) on the analytic spindle: the
+// rails tie each section's two contacts to one v and meet at the poles, the compatible
+// sections start on the dorsal rail and reach the ventral one half way round, the grid
+// reproduces every section at its station, and the fit honours the grid and the counts asked.
+#include <gtest/gtest.h>
+
+#include "../../modeler/src/sweep_steps.hpp"
+#include "bodymodel/curve_model.hpp"
+#include "modeler/synthetic_session.hpp"
+
+namespace bodymodel::detail {
+namespace {
+
+const CurveSet& spindle() {
+  static const CurveSet set = buildCurveSet(testing::makeSpindleSession());
+  return set;
+}
+
+TEST(SweepSteps, RailsShareOneVAtEverySectionAndMeetAtThePoles) {
+  const CurveSet& set = spindle();
+  const RailPair rails(set);
+  const std::vector<double> v = rails.stations();
+  ASSERT_EQ(v.size(), set.sections.size());
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    EXPECT_GT(v[k], k == 0 ? 0.0 : v[k - 1]);
+    EXPECT_LT((rails.dorsal(v[k]) - set.sections[k].dorsal.point).norm(), 1e-3) << k;
+    EXPECT_LT((rails.ventral(v[k]) - set.sections[k].ventral.point).norm(), 1e-3) << k;
+  }
+  EXPECT_LT(v.back(), 1.0);
+  EXPECT_LT((rails.dorsal(0.0) - rails.ventral(0.0)).norm(), 1e-12) << "the snout is one point";
+  EXPECT_LT((rails.dorsal(1.0) - rails.ventral(1.0)).norm(), 1e-12) << "the tail is one point";
+  EXPECT_NEAR(rails.meanLength(), 0.5 * (set.dorsalRail.lengthMm + set.ventralRail.lengthMm), 1e-3);
+}
+
+TEST(SweepSteps, CompatibleSectionsStartOnTheDorsalRailAndGoRight) {
+  const CurveSet& set = spindle();
+  const RailPair rails(set);
+  const std::vector<double> v = rails.stations();
+  SweepOptions o;
+  o.samplesAround = 64;
+  const CompatibleSections c = sampleCompatibleSections(set, rails, v, o);
+  ASSERT_EQ(c.shapes.size(), set.sections.size());
+  for (std::size_t k = 0; k < c.shapes.size(); ++k) {
+    const SectionShape& s = c.shapes[k];
+    ASSERT_EQ(s.local.size(), 64u);
+    EXPECT_LT((s.body[0] - rails.dorsal(v[k])).norm(), 1e-9) << "u = 0 on the dorsal rail";
+    EXPECT_LT((s.body[32] - rails.ventral(v[k])).norm(), 1e-9) << "u = 1/2 on the ventral rail";
+    EXPECT_NEAR(c.heights[k], (rails.dorsal(v[k]) - rails.ventral(v[k])).norm(), 1e-12);
+    EXPECT_LT((s.local[0] - Point3(0, 0, 0.5)).norm(), 1e-9) << "normalized by the rail spacing";
+    EXPECT_GT(s.local[16].y(), 0.0) << "toward the fish's right";
+    EXPECT_LT(s.local[48].y(), 0.0);
+    // equal arc length within each half
+    const double first = (s.faired[1] - s.faired[0]).norm(), middle = (s.faired[9] - s.faired[8]).norm();
+    EXPECT_NEAR(first, middle, 0.02 * middle) << k;
+  }
+}
+
+TEST(SweepSteps, RowsHoldEveryStationAndElevenMoreInEachInterval) {
+  const std::vector<double> stations = {0.1, 0.12, 0.5, 0.9};
+  const std::vector<double> rows = sweptRows(100.0, stations, 0.5);  // 200 intervals of 0.5 mm
+  EXPECT_EQ(rows.front(), 0.0);
+  EXPECT_EQ(rows.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(rows.begin(), rows.end()));
+  for (double s : stations) EXPECT_NE(std::find(rows.begin(), rows.end(), s), rows.end()) << s;
+  for (std::size_t k = 1; k < stations.size(); ++k)
+    EXPECT_GE(std::count_if(rows.begin(), rows.end(), [&](double r) { return r > stations[k - 1] && r < stations[k]; }), 11);
+  EXPECT_GE(sweptRows(1.0, {0.5}, 0.5).size(), 41u) << "at least 40 intervals";
+}
+
+TEST(SweepSteps, AlongKnotsGiveEveryIntervalTwoKnotsOfItsOwn) {
+  EXPECT_EQ(alongKnots(4, {}), (std::vector<double>{0, 0.25, 0.5, 0.75, 1}));
+  const std::vector<double> stations = {0.05, 0.06, 0.07, 0.6};
+  const std::vector<double> knots = alongKnots(4, stations);
+  for (std::size_t k = 1; k < stations.size(); ++k)
+    EXPECT_GE(std::count_if(knots.begin(), knots.end(), [&](double t) { return t > stations[k - 1] && t < stations[k]; }), 2);
+  EXPECT_EQ(knots.front(), 0.0);
+  EXPECT_EQ(knots.back(), 1.0);
+}
+
+TEST(SweepSteps, TheGridReproducesEverySectionAtItsStationAndTheFitTheGrid) {
+  const CurveSet& set = spindle();
+  const RailPair rails(set);
+  const std::vector<double> v = rails.stations();
+  SweepOptions o;
+  const CompatibleSections c = sampleCompatibleSections(set, rails, v, o);
+  const SweptGrid g = buildSweptGrid(rails, c, v, o, set.dorsalRail.source);
+  ASSERT_EQ(g.xyz[0].rows(), static_cast<Eigen::Index>(g.rows.size()));
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const auto r = static_cast<Eigen::Index>(std::find(g.rows.begin(), g.rows.end(), v[k]) - g.rows.begin());
+    for (int j = 0; j < o.samplesAround; ++j)
+      EXPECT_LT((Point3(g.xyz[0](r, j), g.xyz[1](r, j), g.xyz[2](r, j)) - c.shapes[k].body[j]).norm(), 1e-9);
+  }
+  for (int j = 0; j < o.samplesAround; ++j) EXPECT_EQ(Point3(g.xyz[0](0, j), g.xyz[1](0, j), g.xyz[2](0, j)), g.snout);
+
+  const GridFit automatic = fitSweptGrid(g, v, o);
+  EXPECT_LE(automatic.gridFitMaxMm, o.toleranceMm);
+  EXPECT_EQ(automatic.surface->NbUPoles(), automatic.controlPointsAround);
+  EXPECT_LT(curveDeviation(*automatic.surface, c, v, g.us, rails), 2 * o.toleranceMm);
+  SweepOptions rebuild = o;
+  rebuild.controlPointsAround = 16;
+  rebuild.controlPointsAlong = 12;
+  const GridFit fixed = fitSweptGrid(g, v, rebuild);
+  EXPECT_EQ(fixed.surface->NbUPoles(), 16);
+  EXPECT_EQ(fixed.surface->NbVPoles(), 12);
+  EXPECT_GT(fixed.gridFitMaxMm, automatic.gridFitMaxMm) << "fewer control points fit the grid less closely";
+}
+
+}  // namespace
+}  // namespace bodymodel::detail
