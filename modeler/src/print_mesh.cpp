@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <fmt/format.h>
 #include <thread>
 
@@ -265,19 +266,38 @@ class BandStitcher {
   double period_;
 };
 
-// Runs f(k) for k in [0, count) on up to `threads` threads, in contiguous blocks.
+// Runs f(k) for k in [0, count) on up to `threads` threads (the calling one among them), in
+// contiguous blocks of at least 8; each f(k) writes only its own result, so what is computed
+// does not depend on the thread count. The first exception thrown is rethrown here.
 template <typename F>
 void parallelFor(std::size_t count, int threads, F&& f) {
-  if (threads <= 1 || count < 16) {
+  const std::size_t blocks = std::min(static_cast<std::size_t>(std::max(threads, 1)), count / 8);
+  if (blocks <= 1) {
     for (std::size_t k = 0; k < count; ++k) f(k);
     return;
   }
-  const std::size_t half = count / 2;
-  std::thread worker([&] {
-    for (std::size_t k = half; k < count; ++k) f(k);
-  });
-  for (std::size_t k = 0; k < half; ++k) f(k);
-  worker.join();
+  std::vector<std::exception_ptr> failures(blocks);
+  auto runBlock = [&](std::size_t b) {
+    try {
+      for (std::size_t k = count * b / blocks; k < count * (b + 1) / blocks; ++k) f(k);
+    } catch (...) {
+      failures[b] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t b = 1; b < blocks; ++b) workers.emplace_back(runBlock, b);
+  runBlock(0);
+  for (std::thread& w : workers) w.join();
+  for (const std::exception_ptr& e : failures)
+    if (e) std::rethrow_exception(e);
+}
+
+// The thread count asked for: any N >= 1, 0 for one per hardware thread.
+int resolveThreads(int requested) {
+  if (requested < 0)
+    throwInputError({}, fmt::format("print mesh: threads must be 0 (one per hardware thread) or a positive count, got {}", requested));
+  if (requested > 0) return requested;
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 struct Layout {
@@ -444,7 +464,7 @@ PrintMesh makePrintMesh(const Geom_BSplineSurface& surface, const PrintMeshOptio
   if (options.targetTriangles && *options.targetTriangles < 16)
     throwInputError({}, fmt::format("print mesh: target triangle count must be at least 16, got {}",
                                     *options.targetTriangles));
-  const int threads = std::clamp(options.threads, 1, 2);
+  const int threads = resolveThreads(options.threads);
   const SurfaceEvaluator s(surface);
   if (!(s.u1() > s.u0()) || !(s.v1() > s.v0())) throwGeometryError("print mesh: the surface has an empty parameter range");
 

@@ -131,6 +131,25 @@ TEST(PrintMesh, SameOutputWithOneOrTwoThreads) {
   EXPECT_EQ(a.max_chord_mm, b.max_chord_mm);
 }
 
+void expectSameMesh(const PrintMesh& a, const PrintMesh& b) {
+  ASSERT_EQ(a.mesh.faces, b.mesh.faces);
+  ASSERT_EQ(a.mesh.vertices.size(), b.mesh.vertices.size());
+  for (std::size_t i = 0; i < a.mesh.vertices.size(); ++i) ASSERT_EQ(a.mesh.vertices[i], b.mesh.vertices[i]);
+  EXPECT_EQ(a.max_chord_mm, b.max_chord_mm);
+  EXPECT_EQ(a.tolerance_mm, b.tolerance_mm);
+  EXPECT_EQ(a.refinement_passes, b.refinement_passes);
+}
+
+TEST(PrintMesh, SameOutputWithAnyThreadCount) {
+  const auto s = makeSpheroid(kA, 9.0, kB);
+  const PrintMesh one = makePrintMesh(*s, {0.01, {}, 1});
+  for (int threads : {3, 7, 0}) expectSameMesh(one, makePrintMesh(*s, {0.01, {}, threads}));
+  // the triangle-count search makes its layouts on the threads too
+  const PrintMesh counted = makePrintMesh(*s, {0.01, 30000, 1});
+  expectSameMesh(counted, makePrintMesh(*s, {0.01, 30000, 3}));
+  EXPECT_EQ(PrintMeshOptions{}.threads, 0) << "default: one per hardware thread";
+}
+
 TEST(PrintMesh, RejectsBadOptions) {
   const auto s = makeSpheroid();
   for (double tol : {0.0, -1.0, std::nan("")}) {
@@ -144,6 +163,12 @@ TEST(PrintMesh, RejectsBadOptions) {
   PrintMeshOptions zero;
   zero.targetTriangles = 0;
   EXPECT_THROW(makePrintMesh(*s, zero), Error);
+  try {
+    makePrintMesh(*s, {0.01, {}, -1});
+    ADD_FAILURE() << "accepted -1 threads";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input);
+  }
 }
 
 TEST(PrintMesh, FittedFishAgainstOpenCascadeProjection) {

@@ -15,7 +15,8 @@ struct PrintMeshOptions {
   // When set, the chord tolerance is searched instead so that the mesh has this many
   // triangles within 1 %; maxChordMm is then only the starting guess.
   std::optional<std::size_t> targetTriangles;
-  int threads = 2;  // worker threads (1 or 2); the output does not depend on it
+  int threads = 0;  // worker threads: any N >= 1, or 0 for std::thread::hardware_concurrency();
+                    // the output does not depend on it
 };
 
 struct PrintMesh {
