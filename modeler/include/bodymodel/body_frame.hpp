@@ -1,6 +1,7 @@
 #pragma once
 // The body frame from the two rails: origin at the snout tip, +x toward the tail tip,
-// +z dorsal, +y toward the fish's right (DESIGN.md conventions).
+// +z dorsal, +y toward the fish's right (right-handed), millimetres. Every later stage works
+// in this frame.
 #include <Eigen/Geometry>
 #include <vector>
 

@@ -19,17 +19,18 @@ struct GridMeshOptions {
   StationSpacing spacing = StationSpacing::ArcLength;
 };
 
-// The tracking and reconstruction defaults named in DESIGN.md.
+// The two standard grids: 15×6, the tracking model, and 70×22, the electrosensory
+// (reconstruction) model.
 inline GridMeshOptions lowGridOptions() { return {15, 6, StationSpacing::ArcLength}; }
 inline GridMeshOptions highGridOptions() { return {70, 22, StationSpacing::ArcLength}; }
 
-// Evaluates a grid mesh on a body surface following the DESIGN.md conventions
-// (v from the snout pole to the tail pole, u periodic around from the dorsal seam toward
-// the fish's right). Exactly L·A faces and (L−1)·A + 2 nodes: node 0 is the snout pole,
-// then rings snout→tail, each starting at the dorsal node (u = u0) and going toward the
-// right; the last node is the tail pole. The two pole bands are triangle fans, the others
-// quads; faces go ring band by ring band, counter-clockwise seen from outside.
-// Nodes around a ring are at equal arc length of that ring.
+// Evaluates a grid mesh on a body surface parametrized as the sweep makes it (v from the
+// snout pole to the tail pole, u periodic around from the dorsal seam toward the fish's
+// right, so that S_v × S_u points outward). Exactly L·A faces and (L−1)·A + 2 nodes: node 0
+// is the snout pole, then rings snout→tail, each starting at the dorsal node (u = u0) and
+// going toward the right; the last node is the tail pole. The two pole bands are triangle
+// fans, the others quads; faces go ring band by ring band, counter-clockwise seen from
+// outside. Nodes around a ring are at equal arc length of that ring.
 // Throws an Input error when L < 2 or A < 3.
 Mesh makeGridMesh(const Geom_BSplineSurface& surface, const GridMeshOptions& options = {});
 

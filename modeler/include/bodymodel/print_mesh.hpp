@@ -31,10 +31,11 @@ struct PrintMesh {
   int refinement_passes = 0;         // verification passes that had to refine
 };
 
-// Tessellates a body surface (DESIGN.md conventions: v snout pole → tail pole, u periodic
-// around from the dorsal seam toward the right) into rings of nodes at adaptively chosen v,
-// each ring with its own adaptively chosen u-nodes, stitched ring to ring (pole fans at
-// both ends). Throws an Input error for a non-positive tolerance or target.
+// Tessellates a body surface (parametrized as the sweep makes it: v snout pole → tail pole,
+// u periodic around from the dorsal seam toward the right, S_v × S_u outward) into rings of
+// nodes at adaptively chosen v, each ring with its own adaptively chosen u-nodes, stitched
+// ring to ring (pole fans at both ends). Throws an Input error for a non-positive tolerance
+// or target, or a negative thread count.
 PrintMesh makePrintMesh(const Geom_BSplineSurface& surface, const PrintMeshOptions& options = {});
 
 // Triangles of the parameter-uniform grid (same u-nodes on every ring, equally spaced v)

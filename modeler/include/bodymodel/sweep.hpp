@@ -1,6 +1,7 @@
 #pragma once
 // Sweep: two rails and many sections into one B-spline surface (what Rhino's Sweep2 did
-// in the original workflow), without OpenCASCADE's loft pitfalls (DESIGN.md).
+// in the original workflow), without OpenCASCADE's loft (BRepOffsetAPI_ThruSections drops
+// the caps, twists, and pairs sections by arc length).
 //
 // Pipeline:
 //   1. stations: every section sits at the body parameter v_k of its rail contacts; v runs
