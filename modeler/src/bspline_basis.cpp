@@ -16,6 +16,13 @@ std::vector<double> uniformBreaks(int spans) {
   return breaks;
 }
 
+std::vector<double> sortedDistinct(std::vector<double> values, double tolerance) {
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end(), [&](double kept, double next) { return next - kept < tolerance; }),
+               values.end());
+  return values;
+}
+
 std::vector<double> distinctKnots(const std::vector<double>& flat, double lo, double hi) {
   std::vector<double> out;
   for (double k : flat) {

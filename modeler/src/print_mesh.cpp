@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <thread>
 
+#include "bodymodel/bspline_basis.hpp"
 #include "bodymodel/error.hpp"
 #include "surface_evaluator.hpp"
 
@@ -37,15 +38,13 @@ double chordDeviation(const SurfacePoint& s, const Vec3& meshPoint) {
   return n.isZero() ? d.norm() : std::abs(n.dot(d));
 }
 
+// The breaks merged with `minimum` uniform intervals of [lo, hi]: where bisection starts.
 std::vector<double> seedParams(const std::vector<double>& breaks, double lo, double hi, int minimum) {
   std::vector<double> out = breaks;
   for (int k = 0; k <= minimum; ++k) out.push_back(lo + (hi - lo) * k / minimum);
-  std::sort(out.begin(), out.end());
-  std::vector<double> unique;
-  for (double x : out)
-    if (unique.empty() || x - unique.back() > 1e-9 * (hi - lo)) unique.push_back(x);
-  unique.back() = hi;
-  return unique;
+  out = sortedDistinct(std::move(out), 1e-9 * (hi - lo));
+  out.back() = hi;
+  return out;
 }
 
 // ---- stations along the body -------------------------------------------------------------

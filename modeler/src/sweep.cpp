@@ -237,9 +237,7 @@ std::vector<double> sweptRows(double meanRailLengthMm, const std::vector<double>
   for (double v : stations) rows.push_back(v);
   for (std::size_t k = 1; k < stations.size(); ++k)  // every interval gets rows of its own
     for (int q = 1; q < 12; ++q) rows.push_back(stations[k - 1] + (stations[k] - stations[k - 1]) * q / 12.0);
-  std::sort(rows.begin(), rows.end());
-  rows.erase(std::unique(rows.begin(), rows.end(), [](double a, double b) { return b - a < 1e-9; }), rows.end());
-  return rows;
+  return sortedDistinct(std::move(rows), 1e-9);
 }
 
 SweptGrid buildSweptGrid(const RailPair& rails, const CompatibleSections& sections, const std::vector<double>& stations,
@@ -292,9 +290,7 @@ std::vector<double> alongKnots(int spans, const std::vector<double>& stations) {
     if (inside < 2)
       for (int q = 1; q <= 2; ++q) knots.push_back(a + (b - a) * q / 3.0);
   }
-  std::sort(knots.begin(), knots.end());
-  knots.erase(std::unique(knots.begin(), knots.end(), [](double x, double y) { return y - x < 1e-7; }), knots.end());
-  return knots;
+  return sortedDistinct(std::move(knots), 1e-7);
 }
 
 GridFit fitSweptGrid(const SweptGrid& grid, const std::vector<double>& stations, const SweepOptions& o) {

@@ -26,6 +26,8 @@ TEST(BSplineBasis, KnotLayouts) {
   const BSplineBasis periodic = BSplineBasis::uniformPeriodic(4, 2);
   EXPECT_EQ(periodic.flatKnots, (std::vector<double>{-0.5, -0.25, 0, 0.25, 0.5, 0.75, 1, 1.25, 1.5}));
   EXPECT_EQ(periodic.breaks, uniformBreaks(4));
+  EXPECT_EQ(sortedDistinct({0.5, 0, 1, 0.25, 0.5 + 1e-8, 0.25 - 1e-8}, 1e-7), (std::vector<double>{0, 0.25 - 1e-8, 0.5, 1}))
+      << "the first of a close pair is kept";
   EXPECT_EQ(distinctKnots(clamped.flatKnots, 0.0, 1.0), (std::vector<double>{0, 0.2, 1}));
   EXPECT_EQ(distinctKnots({-1, 0, 0.5, 0.5 + 1e-14, 2}, 0.0, 1.0), (std::vector<double>{0, 0.5}));
 }

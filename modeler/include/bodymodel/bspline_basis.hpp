@@ -25,6 +25,10 @@ inline constexpr int kMaxBSplineDegree = 25;  // OpenCASCADE's limit (Geom_BSpli
 // The breaks 0, 1/spans, …, 1.
 std::vector<double> uniformBreaks(int spans);
 
+// `values` sorted, every value less than `tolerance` above the last one kept dropped: how uniform
+// breaks, extra knots and sample positions are merged into one increasing sequence.
+std::vector<double> sortedDistinct(std::vector<double> values, double tolerance);
+
 // Distinct values of a flat knot sequence within [lo, hi] (values closer than 1e-12·(hi − lo) are
 // one), clamped to [lo, hi]: the span boundaries of a curve or surface direction.
 std::vector<double> distinctKnots(const std::vector<double>& flat, double lo, double hi);
