@@ -57,7 +57,7 @@ struct Samples {
   void evaluate(const BSplineBasis& basis, const std::vector<double>& parameters) {
     for (std::size_t i = 0; i < first.size(); ++i) {
       double t = parameters[i];
-      if (basis.periodic) t -= std::floor(t);
+      if (basis.periodic) t = wrapPeriodic(t);
       first[i] = basis.nonZero(t, values[i].data());
     }
   }

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "bodymodel/body_frame.hpp"
+#include "bodymodel/bspline_basis.hpp"
 #include "bodymodel/curve_cleaning.hpp"
 #include "curve_model_steps.hpp"
 #include "occ_geometry.hpp"
@@ -108,7 +109,7 @@ double periodicParameterOf(const Geom_BSplineCurve& curve, const Point3& p) {
     if (d < best) best = d, guess = i / 200.0;
   }
   const double t = closestParameter(curve, p, guess);
-  return t - std::floor(t);
+  return wrapPeriodic(t);
 }
 
 // A point to fit with its weight and whether it was digitized (else an anchor).
@@ -310,7 +311,7 @@ RailContact railContact(const FairedCurve& section, const FairedCurve& rail) {
     bestS = closestParameter(*section.curve, toPoint(rail.curve->Value(bestR)), bestS);
   }
   RailContact c;
-  c.sectionParameter = bestS - std::floor(bestS);
+  c.sectionParameter = wrapPeriodic(bestS);
   c.railParameter = bestR;
   c.point = toPoint(rail.curve->Value(bestR));
   c.gapMm = (toPoint(section.curve->Value(bestS)) - c.point).norm();

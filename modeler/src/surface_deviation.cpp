@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bodymodel/bspline_basis.hpp"
 #include "occ_geometry.hpp"
 
 namespace bodymodel {
 namespace {
 using detail::toPoint;
-double frac(double x) { return x - std::floor(x); }
 }  // namespace
 
 double closestPointOnSurface(const Geom_BSplineSurface& surface, const Point3& p, double& u, double& v) {
@@ -29,7 +29,7 @@ double closestPointOnSurface(const Geom_BSplineSurface& surface, const Point3& p
     const Eigen::Vector2d g(r.dot(a), r.dot(b));
     Eigen::Vector2d step = -h.ldlt().solve(g);
     step = step.cwiseMax(-0.02).cwiseMin(0.02);
-    double nu = frac(u + step.x()), nv = std::clamp(v + step.y(), 0.0, 1.0);
+    double nu = wrapPeriodic(u + step.x()), nv = std::clamp(v + step.y(), 0.0, 1.0);
     const double trial = (toPoint(surface.Value(nu, nv)) - p).norm();
     if (trial > distance) {
       damping *= 10;

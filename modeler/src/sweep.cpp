@@ -17,7 +17,6 @@ namespace detail {
 namespace {
 
 Point3 at(const Geom_BSplineCurve& c, double t) { return toPoint(c.Value(t)); }
-double frac(double x) { return x - std::floor(x); }
 
 std::vector<double> uniformFractions(int samples) {
   std::vector<double> tau(static_cast<std::size_t>(samples) + 1);
@@ -186,7 +185,7 @@ SectionShape sampleSection(const FairedCurve& s, const Frame& f, const Point3& d
                            int samples, bool maintainHeight) {
   const Geom_BSplineCurve& c = *s.curve;
   const double sD = s.dorsal.sectionParameter, sV = s.ventral.sectionParameter;
-  const double forward = frac(sV - sD);
+  const double forward = wrapPeriodic(sV - sD);
   if (forward < 1e-6 || forward > 1 - 1e-6)
     throwGeometryError(fmt::format("section '{}' touches both rails at one place; cannot place its seam on the dorsal rail", s.name),
                        s.source);

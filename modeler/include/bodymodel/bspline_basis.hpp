@@ -16,11 +16,15 @@
 // derivatives and about twice as fast, what the tessellators evaluate with). They agree to
 // rounding (a few 1e-16); the fits' outputs are pinned to the first one's rounding.
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 namespace bodymodel {
 
 inline constexpr int kMaxBSplineDegree = 25;  // OpenCASCADE's limit (Geom_BSplineSurface::MaxDegree)
+
+// A parameter of a periodic curve or surface direction on [0,1) taken into that range.
+inline double wrapPeriodic(double t) { return t - std::floor(t); }
 
 // The breaks 0, 1/spans, …, 1.
 std::vector<double> uniformBreaks(int spans);
