@@ -13,8 +13,9 @@
 //
 // Two evaluators of the same functions: BSplineBasis::nonZero (OpenCASCADE's BSplCLib, what the
 // curve and surface fits are computed with) and basisFunctions (The NURBS Book, with first
-// derivatives and about twice as fast, what the tessellators evaluate with). They agree to
-// rounding (a few 1e-16); the fits' outputs are pinned to the first one's rounding.
+// derivatives, what the tessellators evaluate with: on BSplCLib the print mesh takes twice the
+// CPU time). They agree to rounding (≤ 1e-15), but the fits' outputs are pinned to the first
+// one's last bits and the tessellators' speed to the second.
 #include <Eigen/Core>
 #include <cmath>
 #include <vector>
