@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "bodymodel/grid_mesh.hpp"
+#include "bodymodel/parallel.hpp"
 
 namespace bodymodel {
 namespace {
@@ -97,10 +98,6 @@ double BodyModel::timing(std::string_view stage) const {
   return 0.0;
 }
 
-int resolveThreads(int threads) {
-  if (threads > 0) return threads;
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
 
 BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const BuildOptions& options, ProgressSink* progress) {
   validate(recipe);

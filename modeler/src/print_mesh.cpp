@@ -1,12 +1,16 @@
 #include "bodymodel/print_mesh.hpp"
 
+#include "bodymodel/parallel.hpp"
+
 #include <Geom_BSplineSurface.hxx>
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <fmt/format.h>
 #include <thread>
 
+#include "bodymodel/bspline_basis.hpp"
 #include "bodymodel/error.hpp"
 #include "surface_evaluator.hpp"
 
@@ -36,15 +40,13 @@ double chordDeviation(const SurfacePoint& s, const Vec3& meshPoint) {
   return n.isZero() ? d.norm() : std::abs(n.dot(d));
 }
 
+// The breaks merged with `minimum` uniform intervals of [lo, hi]: where bisection starts.
 std::vector<double> seedParams(const std::vector<double>& breaks, double lo, double hi, int minimum) {
   std::vector<double> out = breaks;
   for (int k = 0; k <= minimum; ++k) out.push_back(lo + (hi - lo) * k / minimum);
-  std::sort(out.begin(), out.end());
-  std::vector<double> unique;
-  for (double x : out)
-    if (unique.empty() || x - unique.back() > 1e-9 * (hi - lo)) unique.push_back(x);
-  unique.back() = hi;
-  return unique;
+  out = sortedDistinct(std::move(out), 1e-9 * (hi - lo));
+  out.back() = hi;
+  return out;
 }
 
 // ---- stations along the body -------------------------------------------------------------
@@ -265,21 +267,6 @@ class BandStitcher {
   double period_;
 };
 
-// Runs f(k) for k in [0, count) on up to `threads` threads, in contiguous blocks.
-template <typename F>
-void parallelFor(std::size_t count, int threads, F&& f) {
-  if (threads <= 1 || count < 16) {
-    for (std::size_t k = 0; k < count; ++k) f(k);
-    return;
-  }
-  const std::size_t half = count / 2;
-  std::thread worker([&] {
-    for (std::size_t k = half; k < count; ++k) f(k);
-  });
-  for (std::size_t k = 0; k < half; ++k) f(k);
-  worker.join();
-}
-
 struct Layout {
   std::vector<double> stations;  // v of the poles and rings, snout → tail
   std::vector<Ring> rings;       // rings[k] at stations[k + 1]
@@ -441,10 +428,10 @@ PrintMesh makePrintMesh(const Geom_BSplineSurface& surface, const PrintMeshOptio
   if (!(options.maxChordMm > 0.0) || !std::isfinite(options.maxChordMm))
     throwInputError({}, fmt::format("print mesh: the chord tolerance must be a positive number of mm, got {}",
                                     options.maxChordMm));
-  if (options.targetTriangles && *options.targetTriangles < 16)
-    throwInputError({}, fmt::format("print mesh: target triangle count must be at least 16, got {}",
-                                    *options.targetTriangles));
-  const int threads = std::clamp(options.threads, 1, 2);
+  if (options.targetTriangles && *options.targetTriangles < PrintMeshOptions::kMinTargetTriangles)
+    throwInputError({}, fmt::format("print mesh: target triangle count must be at least {}, got {}",
+                                    PrintMeshOptions::kMinTargetTriangles, *options.targetTriangles));
+  const int threads = resolveThreads(options.threads);
   const SurfaceEvaluator s(surface);
   if (!(s.u1() > s.u0()) || !(s.v1() > s.v0())) throwGeometryError("print mesh: the surface has an empty parameter range");
 

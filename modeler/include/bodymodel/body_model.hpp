@@ -21,6 +21,7 @@
 #include "bodymodel/curve_model.hpp"
 #include "bodymodel/mesh.hpp"
 #include "bodymodel/mesh_validation.hpp"
+#include "bodymodel/parallel.hpp"
 #include "bodymodel/print_mesh.hpp"
 #include "bodymodel/recipe.hpp"
 #include "bodymodel/sweep.hpp"
@@ -86,8 +87,5 @@ struct BodyModel {
 // name the file:line they come from; nothing is written anywhere.
 BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const BuildOptions& options = {},
                          ProgressSink* progress = nullptr);
-
-// Threads that `threads` means: itself when positive, else what the hardware has (at least 1).
-int resolveThreads(int threads);
 
 }  // namespace bodymodel
