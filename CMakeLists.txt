@@ -11,6 +11,10 @@ endif()
 option(BODYMODEL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BODYMODEL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(BODYMODEL_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(BODYMODEL_BUILD_PYTHON "Build the Python module bodymodel (pybind11, numpy)" ON)
+
+# The static libraries are linked into the Python module, a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Dependencies: all from Debian 12 packages (scripts/debian-packages.txt).
 # CGAL puts its own FindOpenMesh/FindEigen3 on the module path; ask for CONFIG packages.
@@ -60,4 +64,8 @@ if(BODYMODEL_BUILD_TESTS)
 endif()
 if(BODYMODEL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+# Not in libFuzzer builds: a module with AddressSanitizer cannot be loaded into python3.
+if(BODYMODEL_BUILD_PYTHON AND NOT BODYMODEL_BUILD_FUZZERS)
+  add_subdirectory(python)
 endif()

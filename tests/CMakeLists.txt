@@ -49,7 +49,8 @@ if(NOT BODYMODEL_BUILD_FUZZERS)
       -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
       "-DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
-  set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 600)
+  # One install at a time: cmake --install writes install_manifest.txt into the build tree.
+  set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 600 RESOURCE_LOCK bodymodel_install)
 endif()
 
 add_subdirectory(fuzz)

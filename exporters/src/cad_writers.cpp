@@ -18,6 +18,7 @@
 #include <mutex>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/occ_translators.hpp"
 #include "bodymodel/version.hpp"
 
 namespace bodymodel {
@@ -43,12 +44,6 @@ std::string headerText(const std::string& text, const std::string& fallback) {
 
 Handle(TCollection_HAsciiString) hstring(const std::string& text) { return new TCollection_HAsciiString(text.c_str()); }
 
-// Interface_Static parameters are process-wide; set them once, under a lock.
-std::mutex& occWriterMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-
 void checkShape(const TopoDS_Shape& shape, const std::filesystem::path& path) {
   if (shape.IsNull()) throwGeometryError("cannot write an empty shape to " + path.string());
 }
@@ -64,7 +59,7 @@ void checkWritten(const std::filesystem::path& path) {
 
 void writeStep(const TopoDS_Shape& shape, const std::filesystem::path& path, const CadWriteOptions& options) {
   checkShape(shape, path);
-  const std::lock_guard<std::mutex> lock(occWriterMutex());
+  const std::lock_guard<std::mutex> lock(occTranslatorMutex());  // Interface_Static is process-wide
   STEPControl_Controller::Init();
   Interface_Static::SetCVal("write.step.schema", "AP214IS");
   Interface_Static::SetCVal("write.step.unit", "MM");
@@ -102,7 +97,7 @@ void writeStep(const TopoDS_Shape& shape, const std::filesystem::path& path, con
 
 void writeIges(const TopoDS_Shape& shape, const std::filesystem::path& path, const CadWriteOptions& options) {
   checkShape(shape, path);
-  const std::lock_guard<std::mutex> lock(occWriterMutex());
+  const std::lock_guard<std::mutex> lock(occTranslatorMutex());  // Interface_Static is process-wide
   IGESControl_Controller::Init();
   Interface_Static::SetIVal("write.iges.brep.mode", 1);
 

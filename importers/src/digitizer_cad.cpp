@@ -38,6 +38,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -45,6 +46,7 @@
 #include <unistd.h>
 
 #include "bodymodel/importers/digitizer.hpp"
+#include "bodymodel/occ_translators.hpp"
 #include "digitizer_parse.hpp"
 
 namespace bodymodel {
@@ -234,6 +236,7 @@ DigitizedSession readStepCurves(std::istream& in, const std::string& sourceName,
   if (detail::trim(bytes).empty())
     throwInputError(SourceLocation{sourceName, 1, 0}, "no curves (empty file); expected a STEP (ISO 10303-21) file");
   return guarded("STEP", sourceName, [&] {
+    const std::lock_guard<std::mutex> lock(occTranslatorMutex());
     STEPControl_Reader reader;
     std::istringstream text(bytes);
     const std::string_view stepText = bytes;
@@ -269,6 +272,8 @@ bool igesParserSurvives(const std::string& path) {
 
 namespace detail {
 DigitizedSession readIgesFile(const std::string& path, const std::string& sourceName, const ImportOptions& options) {
+  // Also over the fork: no other thread is inside a translator when the child starts one.
+  const std::lock_guard<std::mutex> lock(occTranslatorMutex());
   if (!igesParserSurvives(path))
     throwInputError(SourceLocation{sourceName, 0, 0},
                     "the IGES file is damaged: OpenCASCADE's IGES parser crashed on it; expected a valid IGES file with curves");

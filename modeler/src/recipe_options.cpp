@@ -65,7 +65,26 @@ std::string showNumber(double v) {
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // 1 -> 1.0: a TOML float
   return s;
 }
-std::string showText(std::string_view s) { return fmt::format("\"{}\"", s); }
+// A TOML basic string: quotes, backslashes and control characters escaped, so that a
+// specimen name or a path shows as a value a recipe reads back.
+std::string showText(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\b': out += "\\b"; break;
+      case '\t': out += "\\t"; break;
+      case '\n': out += "\\n"; break;
+      case '\f': out += "\\f"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += fmt::format("\\u{:04X}", static_cast<unsigned char>(c));
+        else out += c;
+    }
+  }
+  return out + '"';
+}
 std::string showGrid(const GridMeshOptions& g) { return showText(fmt::format("{}x{}", g.stations, g.around)); }
 std::string showAxis(const std::optional<Eigen::Vector3d>& up) {
   if (!up) return showText("auto");

@@ -27,9 +27,11 @@
 #include <gp_Circ.hxx>
 
 #include <filesystem>
-#include <iostream>
 #include <fstream>
+#include <future>
+#include <iostream>
 #include <sstream>
+#include <vector>
 #include <unistd.h>
 
 #include "importers/import_test_util.hpp"
@@ -204,6 +206,49 @@ TEST(CadCurvesErrors, IgesWithoutCurves) {
   EXPECT_INPUT_ERROR(testing::errorOf(&readIgesCurves, out.str(), "bad.igs"), "bad.igs", "no curves");
   EXPECT_INPUT_ERROR(testing::errorOf(&readIgesCurves, "", "bad.igs"), "bad.igs:1", "no curves");
   EXPECT_INPUT_ERROR(testing::errorOf(&readIgesCurves, "hello\n", "bad.igs"), "bad.igs", "IGES");
+}
+
+// Builds may read on several threads at once (the Python module releases the GIL): STEP and
+// IGES reads side by side each keep their own translator parameters (the IGES reader's keeps
+// the circle one curve) and agree with a read on its own.
+TEST(CadCurvesThreads, ReadsOnSeveralThreadsAgreeWithOneRead) {
+  const TestCurves c;
+  IGESControl_Controller::Init();
+  IGESControl_Writer iges("MM", 0);
+  ASSERT_TRUE(iges.AddShape(c.circleEdge));
+  ASSERT_TRUE(iges.AddShape(c.lineEdge));
+  iges.ComputeModel();
+  std::ostringstream igesOut;
+  ASSERT_TRUE(iges.Write(igesOut));
+  STEPControl_Writer step;
+  ASSERT_EQ(step.Transfer(c.both, STEPControl_AsIs), IFSelect_RetDone);
+  const fs::path stepPath = tempPath("threads.step");
+  ASSERT_EQ(step.Write(stepPath.string().c_str()), IFSelect_RetDone);
+  const std::string igesText = igesOut.str(), stepText = slurp(stepPath);
+  fs::remove(stepPath);
+
+  using Read = DigitizedSession (*)(std::istream&, const std::string&, const ImportOptions&);
+  const auto pointCounts = [](Read read, const std::string& text) {
+    std::istringstream in(text);
+    std::vector<std::size_t> counts;
+    for (const DigitizedCurve& curve : read(in, "cast", {}).curves) counts.push_back(curve.points.size());
+    return counts;
+  };
+  const auto igesOnce = pointCounts(&readIgesCurves, igesText);
+  const auto stepOnce = pointCounts(&readStepCurves, stepText);
+  ASSERT_EQ(igesOnce.size(), 2u);
+  ASSERT_EQ(stepOnce.size(), 2u);
+
+  std::vector<std::future<bool>> readers;
+  for (int t = 0; t < 4; ++t)
+    readers.push_back(std::async(std::launch::async, [&, t] {
+      bool same = true;
+      for (int i = 0; i < 3; ++i)
+        same = same && ((t + i) % 2 == 0 ? pointCounts(&readIgesCurves, igesText) == igesOnce
+                                         : pointCounts(&readStepCurves, stepText) == stepOnce);
+      return same;
+    }));
+  for (auto& r : readers) EXPECT_TRUE(r.get());
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 // Recipes: every key read, defaults kept, and bad values named by recipe file:line.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -83,6 +84,37 @@ TEST(RecipeReader, AnEmptyRecipeKeepsTheDefaults) {
   EXPECT_DOUBLE_EQ(r.print.maxChordMm, 0.0042);
   EXPECT_EQ(r.low.stations * r.low.around, 90);
   EXPECT_EQ(r.high.stations * r.high.around, 1540);
+}
+
+// What option.show() gives is how a recipe writes the value (the Python module reads it so,
+// and help texts print it): every option, written back as a recipe, reads as the same value,
+// including text that needs escaping.
+TEST(RecipeReader, EveryShownValueReadsBackAsTheSameValue) {
+  const Recipe r = parse(R"(specimen = "A. \"albifrons\" \\ cast\t3 \u0001"
+[input]
+files = ["session.txt", "/abs/extra.csv"]
+units = "in"
+up = "-y"
+snout = "rail-end"
+[photos]
+lateral = "side.png"
+grid_mm = 5
+[tolerances]
+print_mm = 0.01
+[sweep]
+maintain_height = true
+[outputs]
+low = "10x4"
+print_triangles = 100000
+formats = ["stl", "step"]
+)");
+  ASSERT_EQ(r.specimen, "A. \"albifrons\" \\ cast\t3 \x01");
+  std::string written;
+  for (const RecipeOption& option : recipeOptions())
+    if (const auto shown = option.show(r)) written += fmt::format("{} = {}\n", option.key, *shown);
+  const Recipe back = parse(written);
+  for (const RecipeOption& option : recipeOptions()) EXPECT_EQ(option.show(back), option.show(r)) << option.key;
+  EXPECT_EQ(back.specimen, r.specimen);
 }
 
 TEST(RecipeReaderBadInput, UnknownUnitNamesTheLine) {
