@@ -32,6 +32,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -39,6 +40,7 @@
 #include <unistd.h>
 
 #include "bodymodel/importers/digitizer.hpp"
+#include "bodymodel/occ_translators.hpp"
 #include "bodymodel/opencascade_messages.hpp"
 #include "bodymodel/text_file.hpp"
 #include "child_guard.hpp"
@@ -267,12 +269,17 @@ DigitizedSession readStepCurves(std::istream& in, const std::string& sourceName,
   detail::requireNoNulBytes(bytes, sourceName);
   if (detail::trim(bytes).empty())
     throwInputError(SourceLocation{sourceName, 1, 0}, "no curves (empty file); expected a STEP (ISO 10303-21) file");
+  // OpenCASCADE's translators share process-wide state: one reader or writer at a time. The
+  // lock spans the fork too, so that no other thread is inside a translator (holding its
+  // state half changed) when the child starts.
+  const std::lock_guard<std::mutex> lock(occTranslatorMutex());
   detail::requireSurvivesInChild([&] { readStepText(bytes, sourceName, options); }, childRead("STEP", sourceName));
   return readStepText(bytes, sourceName, options);
 }
 
 namespace detail {
 DigitizedSession readIgesFile(const std::string& path, const std::string& sourceName, const ImportOptions& options) {
+  const std::lock_guard<std::mutex> lock(occTranslatorMutex());  // as for STEP, across the fork
   requireSurvivesInChild([&] { readIgesPath(path, sourceName, options); }, childRead("IGES", sourceName));
   return readIgesPath(path, sourceName, options);
 }
