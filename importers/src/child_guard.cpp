@@ -27,17 +27,6 @@ namespace {
 //   'R' the result bytes;
 //   'E' a bodymodel::Error: kind, line, column, length of the file name, file name, message;
 //   'X' the text of another exception.
-template <class T>
-void put(std::string& out, const T& value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof value);
-}
-template <class T>
-bool take(std::string_view& in, T& value) {
-  if (in.size() < sizeof value) return false;
-  std::memcpy(static_cast<void*>(&value), in.data(), sizeof value);
-  in.remove_prefix(sizeof value);
-  return true;
-}
 
 std::string encodeError(const Error& e) {
   std::string out(1, 'E');

@@ -4,8 +4,10 @@
 // segfault, an abort or a hang becomes one input error naming the file instead of the end
 // of the program. Private to importers/src.
 #include <chrono>
+#include <cstring>
 #include <functional>
 #include <string>
+#include <string_view>
 
 namespace bodymodel::detail {
 
@@ -31,5 +33,19 @@ std::string runInChild(const std::function<std::string()>& work, const ChildRead
 // errors are dropped, because the caller then runs it again in this process (where a fuzzer
 // sees its coverage). A crash or a hang throws as runInChild does.
 void requireSurvivesInChild(const std::function<void()>& work, const ChildRead& read);
+
+// Packing a child's reply: a trivially copyable value appended as its bytes, and read back
+// from the front of `in` (false when too few bytes are left).
+template <class T>
+void put(std::string& out, const T& value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+template <class T>
+bool take(std::string_view& in, T& value) {
+  if (in.size() < sizeof value) return false;
+  std::memcpy(static_cast<void*>(&value), in.data(), sizeof value);
+  in.remove_prefix(sizeof value);
+  return true;
+}
 
 }  // namespace bodymodel::detail

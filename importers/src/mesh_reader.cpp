@@ -28,6 +28,8 @@
 
 namespace bodymodel {
 namespace {
+using detail::put;
+using detail::take;
 
 // ValidateDataStructure rejects scenes with out-of-range indices, which garbage input can
 // produce; no other post-processing, so quads stay quads and degenerate faces stay visible.
@@ -278,17 +280,6 @@ bool fileHoldsZipSignature(const std::filesystem::path& path) {
   return false;
 }
 
-template <class T>
-void put(std::string& out, const T& value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof value);
-}
-template <class T>
-bool take(std::string_view& in, T& value) {
-  if (in.size() < sizeof value) return false;
-  std::memcpy(static_cast<void*>(&value), in.data(), sizeof value);
-  in.remove_prefix(sizeof value);
-  return true;
-}
 
 // A mesh as bytes for the trip from the child: counts, then the vertex and face arrays.
 std::string encodeMesh(const Mesh& mesh) {
