@@ -105,12 +105,15 @@ BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const B
   m.recipe = recipe;
   m.session = std::move(session);
   StageClock clock(m.timings, progress);
-  m.curves = clock.run("curves", [&] { return buildCurveSet(m.session, recipe.curves); });
+  const int threads = resolveThreads(options.threads);
+  CurveModelOptions curveOptions = recipe.curves;
+  curveOptions.threads = threads;
+  m.curves = clock.run("curves", [&] { return buildCurveSet(m.session, curveOptions); });
   m.warnings = m.curves.warnings;
   if (options.stopAfter != BuildStage::Curves) {
     m.surface = clock.run("sweep", [&] { return sweepSurface(m.curves, recipe.sweep); });
     if (options.stopAfter == BuildStage::All)
-      buildMeshesAndSolid(m, clock, resolveThreads(options.threads), options.requireValidPrintMesh);
+      buildMeshesAndSolid(m, clock, threads, options.requireValidPrintMesh);
   }
   if (recipe.photos.lateral || recipe.photos.dorsal)
     m.warnings.push_back({{}, "reference photos are not used yet: the correction stage is not built; the curves are swept as digitized"});

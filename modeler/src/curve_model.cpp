@@ -1,5 +1,7 @@
 #include "bodymodel/curve_model.hpp"
 
+#include "bodymodel/parallel.hpp"
+
 #include <GCPnts_AbscissaPoint.hxx>
 #include <GeomAdaptor_Curve.hxx>
 #include <fmt/format.h>
@@ -403,11 +405,19 @@ CurveSet buildCurveSet(const DigitizedSession& session, const CurveModelOptions&
   const BodyFrameFit frame = orientRails(curves[rails.dorsal], curves[rails.ventral], o, classified.firstSource, set.warnings);
   set.digitizerToBody = frame.digitizerToBody;
   set.bodyLengthMm = frame.lengthMm;
-  set.dorsalRail = fairCurve(curves[rails.dorsal], set.digitizerToBody, o);
-  set.ventralRail = fairCurve(curves[rails.ventral], set.digitizerToBody, o);
+  // Each rail, then each section, is faired on its own: on several threads, each into its own
+  // slot, so the curves and the order of the warnings do not depend on the thread count.
+  const int threads = resolveThreads(o.threads);
+  FairedCurve* railSlots[2] = {&set.dorsalRail, &set.ventralRail};
+  const std::size_t railCurves[2] = {rails.dorsal, rails.ventral};
+  parallelFor(2, threads, [&](std::size_t k) { *railSlots[k] = fairCurve(curves[railCurves[k]], set.digitizerToBody, o); }, 1);
   warnIfRough(set.dorsalRail, o, set.warnings);
   warnIfRough(set.ventralRail, o, set.warnings);
-  for (std::size_t i : rails.sections) set.sections.push_back(placeSection(curves[i], set, o, set.warnings));
+  set.sections.resize(rails.sections.size());
+  std::vector<Warnings> sectionWarnings(rails.sections.size());
+  parallelFor(rails.sections.size(), threads,
+              [&](std::size_t k) { set.sections[k] = placeSection(curves[rails.sections[k]], set, o, sectionWarnings[k]); }, 1);
+  for (auto& w : sectionWarnings) set.warnings.insert(set.warnings.end(), w.begin(), w.end());
   orderSections(set.sections);
   checkSectionNumbers(set.sections);
   checkSectionsDoNotCross(set.sections);

@@ -165,3 +165,31 @@ TEST(CurveModelBadInput, CrossingSections) {
   EXPECT_NE(e.find("crosses section"), std::string::npos) << e;
   EXPECT_NE(e.find("synthetic.txt:"), std::string::npos) << e;
 }
+
+// Curves are faired on several threads, each into its own slot: the same curves, warnings in
+// the same order, and the same first error, whatever the thread count.
+TEST(CurveModel, ThreadCountChangesNothing) {
+  DigitizedSession s = makeSpindleSession();
+  s.curves[3].points[11].position += Point3(0, 0, 6.0);  // a slip: one warning
+  s.curves[6].points.insert(s.curves[6].points.begin() + 3, s.curves[6].points[2]);  // a duplicate: another
+  CurveModelOptions one, three;
+  one.threads = 1;
+  three.threads = 3;
+  const CurveSet a = buildCurveSet(s, one), b = buildCurveSet(s, three);
+  ASSERT_EQ(a.sections.size(), b.sections.size());
+  for (std::size_t k = 0; k < a.sections.size(); ++k) {
+    const auto& ca = *a.sections[k].curve;
+    const auto& cb = *b.sections[k].curve;
+    ASSERT_EQ(ca.NbPoles(), cb.NbPoles());
+    for (int i = 1; i <= ca.NbPoles(); ++i) EXPECT_TRUE(ca.Pole(i).IsEqual(cb.Pole(i), 0.0)) << k << " pole " << i;
+  }
+  EXPECT_EQ(a.dorsalRail.fairRmsMm, b.dorsalRail.fairRmsMm);
+  ASSERT_EQ(a.warnings.size(), b.warnings.size());
+  ASSERT_GE(a.warnings.size(), 2u);
+  for (std::size_t k = 0; k < a.warnings.size(); ++k) EXPECT_EQ(a.warnings[k].str(), b.warnings[k].str());
+  // Two bad sections: both thread counts name the first one.
+  for (auto& p : s.curves[5].points) p.position.z() += 3.0;
+  for (auto& p : s.curves[7].points) p.position.z() += 3.0;
+  EXPECT_EQ(errorOf(s, one), errorOf(s, three));
+  EXPECT_NE(errorOf(s, one).find(":" + std::to_string(s.curves[5].source.line) + ":"), std::string::npos) << errorOf(s, one);
+}
