@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <numeric>
 #include <cctype>
 #include <cmath>
 
@@ -294,31 +295,55 @@ FairedCurve fairCurve(const ClassifiedCurve& c, const Eigen::Isometry3d& toBody,
   return f;
 }
 
-RailContact railContact(const FairedCurve& section, const FairedCurve& rail) {
-  // Dense samples, then alternating projections.
-  constexpr int kSectionSamples = 256, kRailSamples = 2048;
+RailSamples::RailSamples(const FairedCurve& r) : rail(&r), points(kSamples + 1), byX(kSamples + 1) {
+  for (int j = 0; j <= kSamples; ++j) points[j] = toPoint(r.curve->Value(double(j) / kSamples));
+  std::iota(byX.begin(), byX.end(), 0);
+  std::stable_sort(byX.begin(), byX.end(), [&](int a, int b) { return points[a].x() < points[b].x(); });
+  sortedX.reserve(byX.size());
+  for (int j : byX) sortedX.push_back(points[j].x());
+}
+
+RailContact railContact(const FairedCurve& section, const RailSamples& rail) {
+  // The closest (section sample, rail sample) pair, first in (section, rail) order among equals,
+  // as an exhaustive scan finds it; a rail sample whose x alone is farther than the best pair
+  // so far cannot win, so each section sample scans outward in x from its own x only.
+  constexpr int kSectionSamples = 256;
   double bestD = 1e300, bestS = 0, bestR = 0;
-  std::vector<Point3> railPts(kRailSamples + 1);
-  for (int j = 0; j <= kRailSamples; ++j) railPts[j] = toPoint(rail.curve->Value(double(j) / kRailSamples));
+  int bestI = -1, bestJ = -1;
+  const auto consider = [&](int i, int j, const Point3& p) {
+    const double d = (rail.points[j] - p).squaredNorm();
+    if (d < bestD || (d == bestD && i == bestI && j < bestJ))
+      bestD = d, bestI = i, bestJ = j, bestS = double(i) / kSectionSamples, bestR = double(j) / RailSamples::kSamples;
+  };
+  const int n = static_cast<int>(rail.byX.size());
   for (int i = 0; i < kSectionSamples; ++i) {
-    const double s = double(i) / kSectionSamples;
-    const Point3 p = toPoint(section.curve->Value(s));
-    for (int j = 0; j <= kRailSamples; ++j) {
-      const double d = (railPts[j] - p).squaredNorm();
-      if (d < bestD) bestD = d, bestS = s, bestR = double(j) / kRailSamples;
+    const Point3 p = toPoint(section.curve->Value(double(i) / kSectionSamples));
+    const int start = static_cast<int>(std::lower_bound(rail.sortedX.begin(), rail.sortedX.end(), p.x()) - rail.sortedX.begin());
+    for (int k = start; k < n; ++k) {
+      const double dx = rail.sortedX[k] - p.x();
+      if (dx * dx > bestD) break;
+      consider(i, rail.byX[k], p);
+    }
+    for (int k = start - 1; k >= 0; --k) {
+      const double dx = p.x() - rail.sortedX[k];
+      if (dx * dx > bestD) break;
+      consider(i, rail.byX[k], p);
     }
   }
+  const Geom_BSplineCurve& railCurve = *rail.rail->curve;
   for (int iter = 0; iter < 8; ++iter) {
-    bestR = closestParameter(*rail.curve, toPoint(section.curve->Value(bestS)), bestR);
-    bestS = closestParameter(*section.curve, toPoint(rail.curve->Value(bestR)), bestS);
+    bestR = closestParameter(railCurve, toPoint(section.curve->Value(bestS)), bestR);
+    bestS = closestParameter(*section.curve, toPoint(railCurve.Value(bestR)), bestS);
   }
   RailContact c;
   c.sectionParameter = wrapPeriodic(bestS);
   c.railParameter = bestR;
-  c.point = toPoint(rail.curve->Value(bestR));
+  c.point = toPoint(railCurve.Value(bestR));
   c.gapMm = (toPoint(section.curve->Value(bestS)) - c.point).norm();
   return c;
 }
+
+RailContact railContact(const FairedCurve& section, const FairedCurve& rail) { return railContact(section, RailSamples(rail)); }
 
 int windingAroundAxis(const FairedCurve& s) {
   const Point3 centre = axisPoint(s);
@@ -336,17 +361,18 @@ int windingAroundAxis(const FairedCurve& s) {
   return static_cast<int>(std::lround(total / (2 * M_PI)));
 }
 
-FairedCurve placeSection(const ClassifiedCurve& section, const CurveSet& rails, const CurveModelOptions& o, Warnings& warnings) {
+FairedCurve placeSection(const ClassifiedCurve& section, const CurveSet& rails, const RailSampling& sampling,
+                         const CurveModelOptions& o, Warnings& warnings) {
   FairedCurve s = fairCurve(section, rails.digitizerToBody, o);
-  s.dorsal = railContact(s, rails.dorsalRail);
-  s.ventral = railContact(s, rails.ventralRail);
+  s.dorsal = railContact(s, sampling.dorsal);
+  s.ventral = railContact(s, sampling.ventral);
   checkTraceMeetsRails(s, o);
   // Refit through the rail crossings so that the curve network intersects, as a sweep
   // needs; a faired curve alone cuts the corner at a sharp keel or across the closure gap.
   for (int round = 0; round < 2; ++round) {
     fitCurve(s, true, {{s.dorsal.point, s.dorsal.sectionParameter}, {s.ventral.point, s.ventral.sectionParameter}}, o);
-    s.dorsal = railContact(s, rails.dorsalRail);
-    s.ventral = railContact(s, rails.ventralRail);
+    s.dorsal = railContact(s, sampling.dorsal);
+    s.ventral = railContact(s, sampling.ventral);
   }
   traceGap(s, s.dorsal);
   traceGap(s, s.ventral);
@@ -413,10 +439,11 @@ CurveSet buildCurveSet(const DigitizedSession& session, const CurveModelOptions&
   parallelFor(2, threads, [&](std::size_t k) { *railSlots[k] = fairCurve(curves[railCurves[k]], set.digitizerToBody, o); }, 1);
   warnIfRough(set.dorsalRail, o, set.warnings);
   warnIfRough(set.ventralRail, o, set.warnings);
+  const RailSampling sampling{RailSamples(set.dorsalRail), RailSamples(set.ventralRail)};
   set.sections.resize(rails.sections.size());
   std::vector<Warnings> sectionWarnings(rails.sections.size());
   parallelFor(rails.sections.size(), threads,
-              [&](std::size_t k) { set.sections[k] = placeSection(curves[rails.sections[k]], set, o, sectionWarnings[k]); }, 1);
+              [&](std::size_t k) { set.sections[k] = placeSection(curves[rails.sections[k]], set, sampling, o, sectionWarnings[k]); }, 1);
   for (auto& w : sectionWarnings) set.warnings.insert(set.warnings.end(), w.begin(), w.end());
   orderSections(set.sections);
   checkSectionNumbers(set.sections);

@@ -49,7 +49,23 @@ BodyFrameFit orientRails(ClassifiedCurve& dorsal, ClassifiedCurve& ventral, cons
 // Step 4: the curve's points taken into the body frame and faired (periodic when closed).
 FairedCurve fairCurve(const ClassifiedCurve& curve, const Eigen::Isometry3d& toBody, const CurveModelOptions& options);
 
-// Closest approach of a faired section to a faired rail (its gapMm; not the trace gap).
+// A faired rail sampled densely once (at parameters j / kSamples), with the samples ordered by
+// x, for the closest-approach searches of every section against it.
+struct RailSamples {
+  static constexpr int kSamples = 2048;
+  explicit RailSamples(const FairedCurve& rail);
+  const FairedCurve* rail;
+  std::vector<Point3> points;   // kSamples + 1
+  std::vector<int> byX;         // indices into points, x ascending
+  std::vector<double> sortedX;  // points[byX[k]].x()
+};
+struct RailSampling {
+  RailSamples dorsal, ventral;
+};
+
+// Closest approach of a faired section to a faired rail (its gapMm; not the trace gap): the
+// closest pair among 256 section samples and the rail's samples, then alternating projections.
+RailContact railContact(const FairedCurve& section, const RailSamples& rail);
 RailContact railContact(const FairedCurve& section, const FairedCurve& rail);
 
 // Winding number of a section around the body axis through the midpoint of its rail contacts.
@@ -58,8 +74,8 @@ int windingAroundAxis(const FairedCurve& section);
 // Step 5: faired, with its rail contacts checked against the section's trace, refitted through
 // them (so that the curve network intersects, as the sweep needs), and checked to go once
 // around the body. `rails` holds the faired dorsalRail and ventralRail.
-FairedCurve placeSection(const ClassifiedCurve& section, const CurveSet& rails, const CurveModelOptions& options,
-                         Warnings& warnings);
+FairedCurve placeSection(const ClassifiedCurve& section, const CurveSet& rails, const RailSampling& sampling,
+                         const CurveModelOptions& options, Warnings& warnings);
 
 // Step 6: snout -> tail by station (stable: equal stations keep their order).
 void orderSections(std::vector<FairedCurve>& sections);
