@@ -5,7 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <future>
+#include <atomic>
+#include <exception>
+#include <numeric>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "bodymodel/exporters/cad_writers.hpp"
@@ -22,11 +25,14 @@ using json = nlohmann::ordered_json;
 
 // One file of the output folder: its manifest entry, and how to write it.
 struct PlannedOutput {
-  std::string path;  // relative to the folder
-  json entry;        // as listed in manifest.json
-  bool cad = false;  // written by OpenCASCADE (kept on one thread: its translators share state)
+  std::string path;     // relative to the folder
+  json entry;           // as listed in manifest.json
+  double work = 0.0;    // about how long it takes, in triangles written (for the order of writing)
   std::function<void(const fs::path& file)> write;
 };
+
+// About as long as writing this many triangles: the solid's STEP or IGES (measured on the sample).
+constexpr double kCadWork = 40000;
 
 std::string fileName(const std::string& stem, OutputFormat format) {
   if (format == OutputFormat::StlAscii) return stem + "-ascii.stl";
@@ -48,7 +54,8 @@ void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMe
     json entry{{"path", path}, {"kind", "grid-mesh"}, {"format", toString(f)}, {"faces", g.validation.faces},
                {"vertices", g.validation.vertices}, {"grid", {g.grid.stations, g.grid.around}},
                {"validation", validationJson(g.validation)}};
-    plan.push_back({path, std::move(entry), false, [&m, &g, f](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f)); }});
+    plan.push_back({path, std::move(entry), static_cast<double>(g.validation.triangles),
+                    [&m, &g, f](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f)); }});
   }
 }
 
@@ -59,7 +66,8 @@ void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m) {
     const std::string path = fileName("print", f);
     json entry{{"path", path}, {"kind", "print-mesh"}, {"format", toString(f)}, {"faces", v.faces},
                {"vertices", v.vertices}, {"validation", validationJson(v)}};
-    plan.push_back({path, std::move(entry), false, [&m, f](const fs::path& file) { writeMesh(m.print.mesh.mesh, file, meshOptions(m, f)); }});
+    plan.push_back({path, std::move(entry), static_cast<double>(v.triangles),
+                    [&m, f](const fs::path& file) { writeMesh(m.print.mesh.mesh, file, meshOptions(m, f)); }});
   }
 }
 
@@ -68,11 +76,11 @@ void planSolid(std::vector<PlannedOutput>& plan, const BodyModel& m) {
   if (m.recipe.formats.count(OutputFormat::Step))
     plan.push_back({"surface.step",
                     json{{"path", "surface.step"}, {"kind", "surface"}, {"format", "step"}, {"volume_mm3", m.solid.volumeMm3}},
-                    true, [&m, cad](const fs::path& file) { writeStep(m.solid.solid, file, cad); }});
+                    kCadWork, [&m, cad](const fs::path& file) { writeStep(m.solid.solid, file, cad); }});
   if (m.recipe.formats.count(OutputFormat::Iges))
     plan.push_back({"surface.igs",
                     json{{"path", "surface.igs"}, {"kind", "surface"}, {"format", "iges"}, {"volume_mm3", m.solid.volumeMm3}},
-                    true, [&m, cad](const fs::path& file) { writeIges(m.solid.solid, file, cad); }});
+                    kCadWork, [&m, cad](const fs::path& file) { writeIges(m.solid.solid, file, cad); }});
 }
 
 json curveJson(const FairedCurve& c, bool section) {
@@ -110,7 +118,7 @@ std::vector<PlannedOutput> plan(const BodyModel& m) {
   const std::string curves = curvesJson(m);
   p.push_back({"curves.json",
                json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
-               false, [curves](const fs::path& file) { writeTextFile(file, curves); }});
+               0.0, [curves](const fs::path& file) { writeTextFile(file, curves); }});
   return p;
 }
 
@@ -135,6 +143,32 @@ json qualityJson(const BodyModel& m) {
                 {"triangles", v.triangles}, {"volume_mm3", v.volume ? *v.volume : 0.0}, {"area_mm2", v.area}};
   q["solid"] = {{"volume_mm3", m.solid.volumeMm3}, {"area_mm2", m.solid.areaMm2}};
   return q;
+}
+
+// Writes every output into `dir` on up to `threads` threads, the longest first, each thread
+// taking the next file when it is done with one. The files do not depend on the order. When
+// writes fail, the error of the first failing output in plan order is thrown.
+void writeConcurrently(const std::vector<PlannedOutput>& outputs, const fs::path& dir, int threads) {
+  std::vector<std::size_t> order(outputs.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return outputs[a].work > outputs[b].work; });
+  std::vector<std::exception_ptr> failures(outputs.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t k; (k = next++) < order.size();) {
+      try {
+        outputs[order[k]].write(dir / outputs[order[k]].path);
+      } catch (...) {
+        failures[order[k]] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (int t = 1; t < std::min<int>(threads, static_cast<int>(outputs.size())); ++t) helpers.emplace_back(work);
+  work();
+  for (auto& h : helpers) h.join();
+  for (const auto& failure : failures)
+    if (failure) std::rethrow_exception(failure);
 }
 
 double roundedMs(double ms) { return std::round(ms * 10) / 10; }
@@ -177,19 +211,7 @@ std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, c
   const std::vector<PlannedOutput> outputs = plan(m);
   OutputFolder folder(dir);
   const fs::path staging = folder.staging();
-  auto writeAll = [&](bool cad) {
-    for (const auto& o : outputs)
-      if (o.cad == cad) o.write(staging / o.path);
-  };
-  std::future<void> cadTask = std::async(resolveThreads(options.threads) > 1 ? std::launch::async : std::launch::deferred,
-                                         [&] { writeAll(true); });
-  try {
-    writeAll(false);
-  } catch (...) {
-    cadTask.wait();
-    throw;
-  }
-  cadTask.get();
+  writeConcurrently(outputs, staging, resolveThreads(options.threads));
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   writeTextFile(staging / "manifest.json", manifestJson(m, ms));
   folder.commit();

@@ -16,8 +16,8 @@
 namespace bodymodel {
 
 struct WriteOptions {
-  int threads = 0;  // 0 = what the hardware has; with more than one, the solid's STEP and IGES
-                    // are written beside the meshes (the files do not depend on it)
+  int threads = 0;  // files written at once: N >= 1, or 0 for one per hardware thread; the
+                    // files do not depend on it
 };
 
 // Writes every output of `model` (which must have run every stage) into `dir`. Returns the
