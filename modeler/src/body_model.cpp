@@ -15,7 +15,7 @@ namespace bodymodel {
 namespace {
 
 // The order stages are listed in, whatever order concurrent ones finish in.
-constexpr std::string_view kStageOrder[] = {"read",          "curves",        "sweep",      "solid",
+constexpr std::string_view kStageOrder[] = {"read",          "curves",        "sweep",      "point deviation", "solid",
                                             "low mesh",      "high mesh",     "print mesh", "validate low",
                                             "validate high", "validate print"};
 
@@ -66,11 +66,12 @@ GridMeshResult gridMesh(StageClock& clock, const Geom_BSplineSurface& surface, c
   return r;
 }
 
-// The solid, the grid meshes and the print mesh depend only on the surface: the solid (OCC)
-// and the grid meshes run beside the print mesh and its self-intersection test, the longest.
+// The points' deviation, the solid, the grid meshes and the print mesh depend only on the
+// surface: all but the print mesh and its self-intersection test, the longest, run beside it.
 void buildMeshesAndSolid(BodyModel& m, StageClock& clock, int threads, bool requireValidPrint) {
   const Geom_BSplineSurface& surface = *m.surface.surface;
   auto side = [&] {
+    m.surface.raw = clock.run("point deviation", [&] { return measureDeviation(surface, m.curves); });
     m.solid = clock.run("solid", [&] { return makeBodySolid(m.surface.surface); });
     m.low = gridMesh(clock, surface, m.recipe.low, "low");
     m.high = gridMesh(clock, surface, m.recipe.high, "high");
@@ -79,7 +80,7 @@ void buildMeshesAndSolid(BodyModel& m, StageClock& clock, int threads, bool requ
       std::async(threads > 1 ? std::launch::async : std::launch::deferred, side);
   try {
     PrintMeshOptions printOptions = m.recipe.print;
-    printOptions.threads = std::max(1, threads - 1);
+    printOptions.threads = threads;  // the side task is short: the print mesh takes every thread
     m.print.mesh = clock.run("print mesh", [&] { return makePrintMesh(surface, printOptions); });
     m.print.validation = clock.run("validate print", [&] { return validateMesh(m.print.mesh.mesh); });
   } catch (...) {
@@ -111,7 +112,12 @@ BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const B
   m.curves = clock.run("curves", [&] { return buildCurveSet(m.session, curveOptions); });
   m.warnings = m.curves.warnings;
   if (options.stopAfter != BuildStage::Curves) {
-    m.surface = clock.run("sweep", [&] { return sweepSurface(m.curves, recipe.sweep); });
+    SweepOptions sweepOptions = recipe.sweep;
+    sweepOptions.threads = threads;
+    // With every stage to run, the digitized points are measured against the surface beside
+    // the meshes (stage "point deviation"); `check` stops after the sweep and waits for them.
+    sweepOptions.measurePoints = options.stopAfter == BuildStage::Sweep;
+    m.surface = clock.run("sweep", [&] { return sweepSurface(m.curves, sweepOptions); });
     if (options.stopAfter == BuildStage::All)
       buildMeshesAndSolid(m, clock, threads, options.requireValidPrintMesh);
   }

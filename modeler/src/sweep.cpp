@@ -1,5 +1,7 @@
 #include "bodymodel/sweep.hpp"
 
+#include "bodymodel/parallel.hpp"
+
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
@@ -87,7 +89,7 @@ struct TensorFit {
   double rowErrorMm = 0.0, errorMm = 0.0;
 };
 
-TensorFit fitTensor(const SweptGrid& g, int nu, const std::vector<double>& vBreaks) {
+TensorFit fitTensor(const SweptGrid& g, int nu, const std::vector<double>& vBreaks, int threads) {
   TensorFit f{BSplineBasis::uniformPeriodic(nu, 3), BSplineBasis::clamped(vBreaks, 3), {}, 0.0, 0.0};
   const int poleRows = f.v.poles;
   const Eigen::MatrixXd bu = f.u.matrix(g.us);
@@ -96,7 +98,7 @@ TensorFit fitTensor(const SweptGrid& g, int nu, const std::vector<double>& vBrea
   const Eigen::MatrixXd bvInner = bv.middleCols(1, poleRows - 2);
   const Eigen::LDLT<Eigen::MatrixXd> solveV(bvInner.transpose() * bvInner);
   std::array<Eigen::MatrixXd, 3> rowFit;
-  for (int c = 0; c < 3; ++c) {
+  parallelFor(3, threads, [&](std::size_t c) {
     // rows -> u control points, then columns -> v control points with the poles fixed
     const Eigen::MatrixXd z = solveU.solve(bu.transpose() * g.xyz[c].transpose()).transpose();  // rows × nu
     rowFit[c] = z * bu.transpose();
@@ -106,7 +108,7 @@ TensorFit fitTensor(const SweptGrid& g, int nu, const std::vector<double>& vBrea
     f.poles[c].row(0).setConstant(g.snout[c]);
     f.poles[c].row(poleRows - 1).setConstant(g.tail[c]);
     f.poles[c].middleRows(1, poleRows - 2) = solveV.solve(bvInner.transpose() * inner);
-  }
+  }, 1);
   const Eigen::Index rCount = static_cast<Eigen::Index>(g.rows.size()), n = static_cast<Eigen::Index>(g.us.size());
   Eigen::MatrixXd du2 = Eigen::MatrixXd::Zero(rCount, n), dt2 = Eigen::MatrixXd::Zero(rCount, n);
   for (int c = 0; c < 3; ++c) {
@@ -302,7 +304,8 @@ GridFit fitSweptGrid(const SweptGrid& grid, const std::vector<double>& stations,
     nu = std::min(nu, n / 2);
     nv = std::min<int>(nv, rCount / 2);
     // Rebuild takes exactly the asked counts; the automatic fit adds knots between dense sections.
-    const TensorFit f = fitTensor(grid, nu, automatic ? alongKnots(nv - 3, stations) : alongKnots(nv - 3, {}));
+    const TensorFit f =
+        fitTensor(grid, nu, automatic ? alongKnots(nv - 3, stations) : alongKnots(nv - 3, {}), resolveThreads(o.threads));
     const GridFit result{makeOccSurface(f.u, f.v, f.poles), nu, f.v.poles, f.errorMm};
     if (!automatic || f.errorMm <= o.toleranceMm) return result;
     if (round >= o.maxRefinements || (nu >= n / 2 && nv >= rCount / 2)) {
@@ -352,7 +355,7 @@ BodySurface sweepSurface(const CurveSet& set, const SweepOptions& o) {
   result.controlPointsAlong = fit.controlPointsAlong;
   result.gridFitMaxMm = fit.gridFitMaxMm;
   result.curveMaxMm = curveDeviation(*result.surface, sections, result.stations, grid.us, rails);
-  result.raw = measureDeviation(*result.surface, set);
+  if (o.measurePoints) result.raw = measureDeviation(*result.surface, set);
   return result;
 }
 

@@ -66,7 +66,7 @@ TEST(Pipeline, SampleGivesTheContractedMeshesAndFigures) {
 
 TEST(Pipeline, EveryStageIsTimedAndTheRecipeKept) {
   const BodyModel& m = sample();
-  for (const char* stage : {"read", "curves", "sweep", "solid", "low mesh", "high mesh", "print mesh", "validate print"})
+  for (const char* stage : {"read", "curves", "sweep", "point deviation", "solid", "low mesh", "high mesh", "print mesh", "validate print"})
     EXPECT_GT(m.timing(stage), 0.0) << stage;
   EXPECT_EQ(m.timings.front().stage, "read");
   EXPECT_EQ(m.recipe.low.stations, 15);
@@ -100,7 +100,8 @@ TEST(Pipeline, OneThreadGivesTheSameModelAsMany) {
   EXPECT_EQ(m.print.mesh.mesh.faces, sample().print.mesh.mesh.faces);
   EXPECT_EQ(m.high.mesh.vertices, sample().high.mesh.vertices);
   EXPECT_DOUBLE_EQ(m.solid.volumeMm3, sample().solid.volumeMm3);
-  EXPECT_EQ(progress.finished.size(), 10u);
+  EXPECT_EQ(progress.finished.size(), 11u);  // read, curves, sweep, point deviation, solid, 3 meshes, 3 validations
+  EXPECT_DOUBLE_EQ(m.surface.raw.rmsMm, sample().surface.raw.rmsMm);
 }
 
 TEST(Pipeline, DigitizerFilesAndOptionsInCodeBuildLikeTheRecipe) {

@@ -33,6 +33,10 @@ struct SweepOptions {
   int samplesAround = 256;       // swept samples per ring (even)
   double sampleSpacingMm = 0.5;  // swept rings about this far apart along the rails
   int maxRefinements = 6;        // automatic refinement rounds before giving up
+  bool measurePoints = true;     // fill BodySurface::raw (every digitized point's distance); the
+                                 // pipeline measures them itself, beside the meshes
+  int threads = 0;               // the fit's three coordinates at once: N >= 1, or 0 for one per
+                                 // hardware thread; the surface does not depend on it
 };
 
 // Distance of digitized points to the surface.
