@@ -46,7 +46,9 @@ run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix}
 foreach(file
     ${BINDIR}/bodymodel
     ${LIBDIR}/libbodymodel_modeler.a ${LIBDIR}/libbodymodel_importers.a ${LIBDIR}/libbodymodel_exporters.a
-    ${INCLUDEDIR}/bodymodel/version.hpp ${INCLUDEDIR}/bodymodel/sweep.hpp
+    ${LIBDIR}/libbodymodel_pipeline.a ${LIBDIR}/libbodymodel_simulate.a
+    ${INCLUDEDIR}/bodymodel/version.hpp ${INCLUDEDIR}/bodymodel/sweep.hpp ${INCLUDEDIR}/bodymodel/pipeline.hpp
+    ${INCLUDEDIR}/bodymodel/exporters/outputs.hpp
     ${INCLUDEDIR}/bodymodel/importers/digitizer.hpp ${INCLUDEDIR}/bodymodel/exporters/cad_writers.hpp
     ${LIBDIR}/cmake/bodymodel/bodymodelConfig.cmake ${LIBDIR}/cmake/bodymodel/bodymodelConfigVersion.cmake
     ${DOCDIR}/README.md ${DOCDIR}/docs/install.md)
@@ -107,6 +109,6 @@ endif()
 run("the consumer" ${app} ${SESSION})
 message(STATUS "${run_output}")
 string(REPLACE "." "\\." version_pattern "${VERSION}")
-if(NOT run_output MATCHES "^bodymodel ${version_pattern}: [0-9]+ sections, 90 faces, 86 vertices\n$")
+if(NOT run_output MATCHES "^bodymodel ${version_pattern}: [0-9]+ sections, 90 faces, 86 vertices; 10x4: 40 faces\n$")
   message(FATAL_ERROR "unexpected consumer output: ${run_output}")
 endif()

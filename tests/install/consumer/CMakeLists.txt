@@ -4,11 +4,11 @@ cmake_minimum_required(VERSION 3.25)
 project(bodymodel_consumer LANGUAGES CXX)
 
 find_package(bodymodel CONFIG REQUIRED)
-foreach(target bodymodel::modeler bodymodel::importers bodymodel::exporters)
+foreach(target bodymodel::modeler bodymodel::importers bodymodel::exporters bodymodel::pipeline bodymodel::simulate)
   if(NOT TARGET ${target})
     message(FATAL_ERROR "the bodymodel package has no ${target}")
   endif()
 endforeach()
 
 add_executable(app main.cpp)
-target_link_libraries(app bodymodel::modeler bodymodel::importers)
+target_link_libraries(app bodymodel::pipeline)
