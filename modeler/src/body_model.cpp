@@ -82,7 +82,9 @@ void buildMeshesAndSolid(BodyModel& m, StageClock& clock, int threads, bool requ
     PrintMeshOptions printOptions = m.recipe.print;
     printOptions.threads = threads;  // the side task is short: the print mesh takes every thread
     m.print.mesh = clock.run("print mesh", [&] { return makePrintMesh(surface, printOptions); });
-    m.print.validation = clock.run("validate print", [&] { return validateMesh(m.print.mesh.mesh); });
+    MeshValidationOptions check;
+    check.threads = threads;
+    m.print.validation = clock.run("validate print", [&] { return validateMesh(m.print.mesh.mesh, check); });
   } catch (...) {
     sideTask.wait();  // the side task uses `m`: let it finish before the model goes away
     throw;

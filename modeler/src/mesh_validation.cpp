@@ -24,9 +24,11 @@
 #include <numeric>
 #include <string>
 #include <unordered_map>
+#include <thread>
 #include <vector>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/parallel.hpp"
 
 namespace bodymodel {
 namespace {
@@ -177,16 +179,54 @@ bool sameOrientation(const SurfaceMesh& sm, SurfaceMesh::Face_index f, const std
   return false;
 }
 
+using FaceList = std::vector<SurfaceMesh::Face_index>;
+
+bool anySelfIntersection(const FaceList& faces, const SurfaceMesh& sm) {
+  return !faces.empty() && PMP::does_self_intersect<CGAL::Sequential_tag>(faces, sm);
+}
+
 // The non-degenerate triangles intersect each other anywhere but in shared vertices/edges.
 // (Degenerate triangles are left out: CGAL would report each as intersecting itself, and
 // they are counted separately.)
-bool selfIntersects(const SurfaceMesh& sm) {
-  std::vector<SurfaceMesh::Face_index> faces;
-  for (auto f : sm.faces())
-    if (!PMP::is_degenerate_triangle_face(f, sm)) faces.push_back(f);
-  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
-  PMP::self_intersections(faces, sm, std::back_inserter(pairs), CGAL::parameters::maximum_number(1));
-  return !pairs.empty();
+//
+// On two threads the faces are split at the median of their lowest x: faces starting left of
+// the cut (A) and the others (B). A pair within A or within B is found by testing each half on
+// its own, side by side; a pair across the cut needs a face of A that reaches the cut and a
+// face of B that starts before the farthest of those ends, so testing those few together
+// finds it. CGAL's own parallel test (TBB) was slower than one thread on this machine.
+bool selfIntersects(const SurfaceMesh& sm, int threads) {
+  FaceList faces;
+  std::vector<std::pair<double, double>> spans;  // x extent of each face
+  for (auto f : sm.faces()) {
+    if (PMP::is_degenerate_triangle_face(f, sm)) continue;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) lo = std::min(lo, sm.point(v).x()), hi = std::max(hi, sm.point(v).x());
+    faces.push_back(f);
+    spans.emplace_back(lo, hi);
+  }
+  if (threads <= 1 || faces.size() < 20000) return anySelfIntersection(faces, sm);
+  std::vector<double> lows(spans.size());
+  for (std::size_t i = 0; i < spans.size(); ++i) lows[i] = spans[i].first;
+  std::nth_element(lows.begin(), lows.begin() + static_cast<std::ptrdiff_t>(lows.size() / 2), lows.end());
+  const double cut = lows[lows.size() / 2];
+  FaceList left, right;
+  double reach = -std::numeric_limits<double>::infinity();  // farthest x a face of A reaches past the cut
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    if (spans[i].first < cut) {
+      left.push_back(faces[i]);
+      if (spans[i].second >= cut) reach = std::max(reach, spans[i].second);
+    } else {
+      right.push_back(faces[i]);
+    }
+  }
+  FaceList across;
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    if ((spans[i].first < cut && spans[i].second >= cut) || (spans[i].first >= cut && spans[i].first <= reach)) across.push_back(faces[i]);
+  bool leftHits = false;
+  std::thread other([&] { leftHits = anySelfIntersection(left, sm); });
+  const bool rightHits = anySelfIntersection(right, sm);
+  other.join();
+  return leftHits || rightHits || anySelfIntersection(across, sm);
 }
 
 // True when the stored faces already form a valid polygon mesh of the soup's triangles: all
@@ -241,7 +281,7 @@ void analyseWithCgal(const Mesh& mesh, const MeshValidationOptions& options, Mes
 
   if (options.checkSelfIntersections) {
     out.selfIntersectionsChecked = true;
-    out.selfIntersecting = selfIntersects(sm);
+    out.selfIntersecting = selfIntersects(sm, resolveThreads(options.threads));
   }
 }
 

@@ -215,5 +215,25 @@ TEST(MeshValidation, EmptyMesh) {
   EXPECT_FALSE(v.manifold);
 }
 
+// On two threads a large mesh is tested as two halves split in x, plus the faces near the cut:
+// crossings within either half and across the cut are found, as on one thread.
+TEST(MeshValidation, SelfIntersectionsOfALargeMeshAreFoundOnAnyThreadCount) {
+  const double r = 50.0;
+  const Mesh sphere = test::uvSphereMesh(r, 100, 120);  // 24,000 triangles: big enough to split
+  const auto found = [](const Mesh& m, int threads) {
+    MeshValidationOptions o;
+    o.threads = threads;
+    return validateMesh(m, o).selfIntersecting;
+  };
+  for (int threads : {1, 2, 3}) {
+    EXPECT_FALSE(found(sphere, threads)) << threads;
+    EXPECT_FALSE(found(test::combined(sphere, cubeMesh(4.0, {-2, -2, -2})), threads)) << "a cube inside, apart; " << threads;
+    for (const Eigen::Vector3d centre : {Eigen::Vector3d(0, 0, r), Eigen::Vector3d(-r, 0, 0), Eigen::Vector3d(r, 0, 0)}) {
+      const Mesh crossing = test::combined(sphere, cubeMesh(2.0, centre - Eigen::Vector3d(1, 1, 1)));
+      EXPECT_TRUE(found(crossing, threads)) << "a cube through the surface at x = " << centre.x() << "; " << threads;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace bodymodel

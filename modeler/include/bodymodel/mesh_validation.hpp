@@ -16,6 +16,9 @@ struct MeshValidationOptions {
   // mm: a face with an edge shorter than this, or a triangle (of a quad's split) whose
   // height over its longest edge is below it, is degenerate.
   double degenerateToleranceMm = 1e-9;
+  // Threads of the self-intersection test: 1, or more to test two halves of a large mesh side
+  // by side (0: one per hardware thread). The findings do not depend on it.
+  int threads = 0;
 };
 
 struct MeshValidation {
