@@ -16,25 +16,9 @@ foreach(var BUILD_DIR WORK_DIR SOURCE_DIR PYTHON MODULE_DIR)
   endif()
 endforeach()
 
-# Runs a command; on failure stops the test with the command's output.
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
-    WORKING_DIRECTORY ${SOURCE_DIR})
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${status}):\n${out}\n${err}")
-  endif()
-  set(run_output "${out}" PARENT_SCOPE)
-endfunction()
-
-set(prefix ${WORK_DIR}/prefix)
-file(REMOVE_RECURSE ${WORK_DIR})
-file(MAKE_DIRECTORY ${WORK_DIR})
-set(config_args)
-if(CONFIG)
-  set(config_args --config ${CONFIG})
-endif()
-
-run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} ${config_args})
+include(${SOURCE_DIR}/tests/install/common.cmake)
+set(RUN_DIRECTORY ${SOURCE_DIR})  # the sample's path is relative to the source tree
+install_build_into_scratch_prefix()
 file(GLOB module ${prefix}/${MODULE_DIR}/bodymodel*.so)
 if(NOT module)
   message(FATAL_ERROR "not installed: ${MODULE_DIR}/bodymodel*.so")

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "output_folder_support.hpp"
 #include "bodymodel/importers/mesh_reader.hpp"
 #include "bodymodel/recipe_options.hpp"
 
@@ -44,16 +45,10 @@ std::string bytes(const fs::path& p) {
 
 const std::string kRecipe = std::string(BODYMODEL_SOURCE_DIR) + "/samples/albifrons/recipe.toml";
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("bodymodel_app_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return bodymodel::test::scratchPath("app", name); }
 
 const nlohmann::json* output(const nlohmann::json& manifest, const std::string& path) {
-  for (const auto& o : manifest["outputs"])
-    if (o["path"] == path) return &o;
-  return nullptr;
+  return bodymodel::test::manifestOutput(manifest, path);
 }
 }  // namespace
 

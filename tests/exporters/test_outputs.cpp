@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "output_folder_support.hpp"
 #include "bodymodel/exporters/outputs.hpp"
 #include "bodymodel/importers/mesh_reader.hpp"
 #include "bodymodel/pipeline.hpp"
@@ -23,16 +24,10 @@ const BodyModel& sample() {
   return model;
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("bodymodel_outputs_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return bodymodel::test::scratchPath("outputs", name); }
 
 const nlohmann::json* output(const nlohmann::json& manifest, const std::string& path) {
-  for (const auto& o : manifest["outputs"])
-    if (o["path"] == path) return &o;
-  return nullptr;
+  return bodymodel::test::manifestOutput(manifest, path);
 }
 
 // admesh's figure after `label`, or -1.

@@ -21,26 +21,11 @@ foreach(var BUILD_DIR WORK_DIR CONSUMER_DIR SOURCE_DIR SESSION VERSION BINDIR LI
   endif()
 endforeach()
 
-# Runs a command; on failure stops the test with the command's output.
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${status}):\n${out}\n${err}")
-  endif()
-  set(run_output "${out}" PARENT_SCOPE)
-endfunction()
-
-set(prefix ${WORK_DIR}/prefix)
-set(consumer ${WORK_DIR}/consumer)
-file(REMOVE_RECURSE ${WORK_DIR})
-file(MAKE_DIRECTORY ${WORK_DIR})
-set(config_args)
-if(CONFIG)
-  set(config_args --config ${CONFIG})
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/common.cmake)
 
 # 1. Install.
-run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} ${config_args})
+install_build_into_scratch_prefix()
+set(consumer ${WORK_DIR}/consumer)
 
 # 2. What must be there.
 foreach(file
