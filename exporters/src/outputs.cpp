@@ -180,9 +180,11 @@ std::string curvesJson(const BodyModel& m) {
   return doc.dump(2) + "\n";
 }
 
-std::string manifestJson(const BodyModel& m, double writeMs) {
+namespace {
+
+std::string manifestText(const BodyModel& m, const std::vector<PlannedOutput>& planned, double writeMs) {
   json outputs = json::array();
-  for (const auto& o : plan(m)) outputs.push_back(o.entry);
+  for (const auto& o : planned) outputs.push_back(o.entry);
   json inputs = json::array();
   for (const auto& p : m.recipe.input.files) inputs.push_back(p.string());
   json timings = json::object();
@@ -204,6 +206,10 @@ std::string manifestJson(const BodyModel& m, double writeMs) {
   return manifest.dump(2) + "\n";
 }
 
+}  // namespace
+
+std::string manifestJson(const BodyModel& m, double writeMs) { return manifestText(m, plan(m), writeMs); }
+
 std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, const WriteOptions& options) {
   if (!m.surface.surface || m.solid.solid.IsNull() || m.print.mesh.mesh.faces.empty())
     throw Error(ErrorKind::Internal, "writeOutputs needs a body model that ran every stage (BuildStage::All)");
@@ -213,7 +219,7 @@ std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, c
   const fs::path staging = folder.staging();
   writeConcurrently(outputs, staging, resolveThreads(options.threads));
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  writeTextFile(staging / "manifest.json", manifestJson(m, ms));
+  writeTextFile(staging / "manifest.json", manifestText(m, outputs, ms));
   folder.commit();
   std::vector<std::string> paths;
   for (const auto& o : outputs) paths.push_back(o.path);
