@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <atomic>
 #include <exception>
@@ -210,17 +211,43 @@ std::string manifestText(const BodyModel& m, const std::vector<PlannedOutput>& p
 
 std::string manifestJson(const BodyModel& m, double writeMs) { return manifestText(m, plan(m), writeMs); }
 
+std::optional<std::vector<std::string>> earlierBuildOutput(const fs::path& folder) {
+  std::ifstream in(folder / "manifest.json", std::ios::binary);
+  if (!in) return std::nullopt;
+  const json manifest = json::parse(in, nullptr, false);
+  if (manifest.is_discarded() || !manifest.is_object() || !manifest.contains("tool") || !manifest["tool"].is_string() ||
+      manifest["tool"].get<std::string>().rfind("bodymodel ", 0) != 0 || !manifest.contains("outputs") ||
+      !manifest["outputs"].is_array())
+    return std::nullopt;
+  std::vector<std::string> files{"manifest.json"};
+  for (const auto& o : manifest["outputs"]) {
+    if (!o.is_object() || !o.contains("path") || !o["path"].is_string()) continue;
+    const fs::path path = o["path"].get<std::string>();
+    if (path.has_parent_path() || path.filename() != path) continue;  // only plain names in the folder itself
+    files.push_back(path.string());
+    if (path.extension() == ".gltf") files.push_back(fs::path(path).replace_extension(".bin").string());
+  }
+  return files;
+}
+
 std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, const WriteOptions& options) {
   if (!m.surface.surface || m.solid.solid.IsNull() || m.print.mesh.mesh.faces.empty())
     throw Error(ErrorKind::Internal, "writeOutputs needs a body model that ran every stage (BuildStage::All)");
   const auto start = std::chrono::steady_clock::now();
   const std::vector<PlannedOutput> outputs = plan(m);
-  OutputFolder folder(dir);
+  OutputFolderOptions folderOptions;
+  folderOptions.force = options.force;
+  folderOptions.inputs = m.recipe.input.files;
+  if (!m.recipe.file.empty()) folderOptions.inputs.push_back(m.recipe.file);
+  for (const auto& photo : {m.recipe.photos.lateral, m.recipe.photos.dorsal})
+    if (photo) folderOptions.inputs.push_back(*photo);
+  folderOptions.earlierOutput = earlierBuildOutput;
+  OutputFolder folder(dir, folderOptions);
   const fs::path staging = folder.staging();
   writeConcurrently(outputs, staging, resolveThreads(options.threads));
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   writeTextFile(staging / "manifest.json", manifestText(m, outputs, ms));
-  folder.commit();
+  folder.commit("manifest.json");
   std::vector<std::string> paths;
   for (const auto& o : outputs) paths.push_back(o.path);
   paths.push_back("manifest.json");

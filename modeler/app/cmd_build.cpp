@@ -19,6 +19,7 @@ struct BuildArguments {
   std::string output = "out";
   int jobs = 0;
   bool quiet = false, verbose = false;
+  bool force = false;
 };
 
 // --verbose: each stage as it starts and ends, on stderr.
@@ -58,6 +59,7 @@ void runBuild(const BuildArguments& a) {
   const BodyModel model = build(resolveRecipe(a.input), options, a.verbose ? &progress : nullptr);
   WriteOptions write;
   write.threads = a.jobs;
+  write.force = a.force;
   const auto files = writeOutputs(model, a.output, write);
   if (!a.quiet) printSummary(model, files.size(), a.output);
   std::fflush(stdout);
@@ -69,7 +71,9 @@ void addBuildCommand(CLI::App& app) {
   auto a = std::make_shared<BuildArguments>();
   auto* sub = app.add_subcommand("build", "run the whole pipeline: surface, solid, grid meshes, print mesh, manifest");
   addInputOptions(*sub, a->input);
-  sub->add_option("-o,--output", a->output, "output folder (replaced atomically; default ./out)");
+  sub->add_option("-o,--output", a->output,
+                  "output folder: new, empty or an earlier build's (all or nothing; never one holding an input; default ./out)");
+  sub->add_flag("--force", a->force, "write into a non-empty folder that is no earlier build (its other files are kept)");
   sub->add_option("--jobs", a->jobs, "worker threads (default: every core the machine has)")->check(CLI::PositiveNumber);
   sub->add_flag("--quiet", a->quiet, "print nothing on success");
   sub->add_flag("--verbose", a->verbose, "show progress and per-stage timings");

@@ -8,7 +8,10 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "bodymodel/error.hpp"
+#include "bodymodel/text_file.hpp"
 #include "bodymodel/exporters/mesh_writers.hpp"
 #include "bodymodel/exporters/output_folder.hpp"
 #include "bodymodel/exporters/session_writer.hpp"
@@ -26,14 +29,17 @@ struct SimulateArgs {
   SimulateOptions options;
   bool unlabelled = false;
   bool noPhoto = false;
+  bool force = false;
 };
 
-void writeText(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throwIoError(path.string(), "cannot open for writing");
-  out << text;
-  out.flush();
-  if (!out) throwIoError(path.string(), "write failed");
+// The files of a simulation, when `folder` holds an earlier one (its truth.json says so).
+std::optional<std::vector<std::string>> earlierSimulation(const std::filesystem::path& folder) {
+  std::ifstream in(folder / "truth.json", std::ios::binary);
+  if (!in) return std::nullopt;
+  const auto truth = nlohmann::json::parse(in, nullptr, false);
+  if (truth.is_discarded() || !truth.is_object() || truth.value("format", "") != "bodymodel simulation truth") return std::nullopt;
+  const TruthFiles files;
+  return std::vector<std::string>{"session.txt", "recipe.toml", "truth.json", files.mesh, PhotoTruth{}.file};
 }
 
 std::string recipeToml(const SimulateOptions& o, bool withPhoto) {
@@ -58,13 +64,16 @@ void runSimulate(const SimulateArgs& args) {
   options.labelled = !args.unlabelled;
   const SimulatedCast cast = simulateCast(options);  // validates the options
 
-  OutputFolder folder(args.output);
+  OutputFolderOptions folderOptions;
+  folderOptions.force = args.force;
+  folderOptions.earlierOutput = earlierSimulation;
+  OutputFolder folder(args.output, folderOptions);
   const auto& dir = folder.staging();
   SessionTextOptions text;
   text.decimals = options.units == "in" ? 4 : 3;
   text.labelled = options.labelled;
   writeMicroScribeText(cast.session, dir / "session.txt", text);
-  writeText(dir / "recipe.toml", recipeToml(options, !args.noPhoto));
+  writeTextFile(dir / "recipe.toml", recipeToml(options, !args.noPhoto));
 
   const ParametricBody body(cast.body);
   const TruthFiles files;
@@ -88,8 +97,8 @@ void runSimulate(const SimulateArgs& args) {
     writePng(photo, dir / t.file);
     photoTruth = t;
   }
-  writeText(dir / "truth.json", simulationTruthJson(cast, files, photoTruth));
-  folder.commit();
+  writeTextFile(dir / "truth.json", simulationTruthJson(cast, files, photoTruth));
+  folder.commit("truth.json");
 }
 
 }  // namespace
@@ -107,7 +116,8 @@ void addSimulateCommand(CLI::App& app) {
   sub->add_flag("--unlabelled", args->unlabelled, "no label lines: curves separated by blank lines only");
   sub->add_flag("--shuffle", args->options.shuffleCurves, "write the curves in a random (seeded) order");
   sub->add_flag("--no-photo", args->noPhoto, "do not render photo-lateral.png");
-  sub->add_option("-o,--output", args->output, "output folder (replaced atomically)")->required();
+  sub->add_option("-o,--output", args->output, "output folder: new, empty or an earlier simulation (all or nothing)")->required();
+  sub->add_flag("--force", args->force, "write into a non-empty folder that is no earlier simulation (its other files are kept)");
   sub->callback([args] { runSimulate(*args); });
 }
 

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -192,4 +193,50 @@ TEST(BuildCommand, UsageErrorsExitWithStatus2) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("unknown unit 'furlongs'"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists("/tmp/never"));
+}
+
+// The output folder is the user's: the program refuses what would destroy a file and keeps
+// everything it did not write.
+TEST(BuildCommand, OutputFolderRulesProtectTheUsersFiles) {
+  const fs::path cast = scratch("cast1");
+  ASSERT_EQ(run("simulate -o " + cast.string()).status, 0);
+  std::ofstream(cast / "notes.txt") << "cast made 2026-03-02";
+  std::map<std::string, std::string> before;
+  for (const auto& e : fs::directory_iterator(cast)) before[e.path().filename().string()] = bytes(e.path());
+  const std::string recipe = (cast / "recipe.toml").string();
+
+  const ProgramRun intoInputs = run("build " + recipe + " -o " + cast.string() + " --force");
+  EXPECT_EQ(intoInputs.status, 2) << intoInputs.out;
+  EXPECT_NE(intoInputs.out.find("holds the input"), std::string::npos) << intoInputs.out;
+  const ProgramRun intoFile = run("build " + recipe + " -o " + (cast / "notes.txt").string());
+  EXPECT_EQ(intoFile.status, 2) << intoFile.out;
+  EXPECT_NE(intoFile.out.find("is a file, not a folder"), std::string::npos) << intoFile.out;
+  const ProgramRun intoHere = run("build " + recipe + " -o . 2>&1; cd " + cast.string() + " && " + BODYMODEL_BINARY_PATH +
+                                  " build recipe.toml -o .");
+  EXPECT_EQ(intoHere.status, 2) << intoHere.out;
+  EXPECT_NE(intoHere.out.find("is the current folder or holds it"), std::string::npos) << intoHere.out;
+  std::map<std::string, std::string> after;
+  for (const auto& e : fs::directory_iterator(cast)) after[e.path().filename().string()] = bytes(e.path());
+  EXPECT_EQ(after, before) << "a refused build touched the cast's folder";
+
+  // An earlier output is replaced, a file the user put there is kept; a foreign folder needs --force.
+  const fs::path out = scratch("rules_out");
+  ASSERT_EQ(run("build " + recipe + " -o " + out.string() + " --quiet").status, 0);
+  std::ofstream(out / "reading-notes.txt") << "mine";
+  ASSERT_EQ(run("build " + recipe + " -o " + out.string() + " --quiet --formats obj").status, 0);
+  EXPECT_EQ(bytes(out / "reading-notes.txt"), "mine");
+  EXPECT_FALSE(fs::exists(out / "print.stl")) << "an earlier output's own file that was not written again";
+  EXPECT_TRUE(fs::exists(out / "low-15x6.obj"));
+  const fs::path foreign = scratch("rules_foreign");
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "thesis.tex") << "chapter 1";
+  EXPECT_EQ(run("build " + recipe + " -o " + foreign.string() + " --quiet").status, 2);
+  EXPECT_EQ(run("simulate -o " + foreign.string()).status, 2);
+  ASSERT_EQ(run("build " + recipe + " -o " + foreign.string() + " --quiet --force").status, 0);
+  EXPECT_EQ(bytes(foreign / "thesis.tex"), "chapter 1");
+  EXPECT_TRUE(fs::exists(foreign / "manifest.json"));
+  // A simulation over an earlier simulation is fine, and keeps the notes.
+  EXPECT_EQ(run("simulate -o " + cast.string()).status, 0);
+  EXPECT_EQ(bytes(cast / "notes.txt"), "cast made 2026-03-02");
+  for (const fs::path& p : {cast, out, foreign}) fs::remove_all(p);
 }

@@ -5,9 +5,13 @@
 //   surface.step, surface.igs  the closed solid
 //   curves.json                the faired curves, their figures and the warnings
 //   manifest.json              every output with its counts and validation, the fit, timings
-// Files go to a temporary sibling folder that is renamed into place only when every file was
-// written (OutputFolder), so a failure leaves the destination as it was.
+// Files go to a temporary sibling folder and move into place only when every file was written
+// (OutputFolder), so a failure leaves the destination as it was. The folder is the user's:
+// one that holds an input, a file, the current folder, or a non-empty folder that is no
+// earlier output (no bodymodel manifest.json) is refused unless the rules allow it; of an
+// earlier output only its own listed files are replaced or removed.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +22,8 @@ namespace bodymodel {
 struct WriteOptions {
   int threads = 0;  // files written at once: N >= 1, or 0 for one per hardware thread; the
                     // files do not depend on it
+  bool force = false;  // write into a non-empty folder that is no earlier bodymodel output
+                       // (its other files are kept); see output_folder.hpp for every rule
 };
 
 // Writes every output of `model` (which must have run every stage) into `dir`. Returns the
@@ -28,6 +34,10 @@ std::vector<std::string> writeOutputs(const BodyModel& model, const std::filesys
 // The text of manifest.json for `model` as writeOutputs names its files; `writeMs` is
 // recorded as the "write" stage.
 std::string manifestJson(const BodyModel& model, double writeMs = 0.0);
+
+// The files an earlier build left in `folder`, from its manifest.json (every listed path, glTF
+// buffers, the manifest itself); empty when the folder holds no bodymodel manifest.
+std::optional<std::vector<std::string>> earlierBuildOutput(const std::filesystem::path& folder);
 
 // The text of curves.json: body length, every curve's figures, the warnings.
 std::string curvesJson(const BodyModel& model);

@@ -1,0 +1,142 @@
+// The output folder is the user's: what OutputFolder refuses, what it replaces, and that it
+// never deletes a file it did not write or touches an input.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "bodymodel/error.hpp"
+#include "bodymodel/exporters/output_folder.hpp"
+#include "output_folder_support.hpp"
+
+using namespace bodymodel;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void put(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+std::string refusal(const fs::path& destination, const OutputFolderOptions& options = {}) {
+  try {
+    OutputFolder folder(destination, options);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input);
+    return e.what();
+  }
+  return "accepted";
+}
+
+// Recognises a folder as an earlier output when it holds "record.txt"; its files are listed there.
+std::optional<std::vector<std::string>> recorded(const fs::path& folder) {
+  if (!fs::exists(folder / "record.txt")) return std::nullopt;
+  std::vector<std::string> files{"record.txt"};
+  std::istringstream list(read(folder / "record.txt"));
+  for (std::string name; list >> name;) files.push_back(name);
+  return files;
+}
+
+class OutputFolderTest : public ::testing::Test {
+ protected:
+  void SetUp() override { root_ = test::scratchPath("output_folder", ::testing::UnitTest::GetInstance()->current_test_info()->name()); }
+  void TearDown() override { fs::remove_all(root_); }
+  fs::path root_;
+};
+
+}  // namespace
+
+TEST_F(OutputFolderTest, ANewFolderGetsTheFilesInOneStep) {
+  OutputFolder folder(root_ / "out");
+  put(folder.staging() / "a.txt", "new");
+  EXPECT_FALSE(fs::exists(root_ / "out"));
+  folder.commit();
+  EXPECT_EQ(read(root_ / "out/a.txt"), "new");
+  EXPECT_FALSE(fs::exists(folder.staging()));
+}
+
+TEST_F(OutputFolderTest, AnUncommittedFolderLeavesTheDestinationAsItWas) {
+  put(root_ / "out/record.txt", "a.txt");
+  put(root_ / "out/a.txt", "old");
+  OutputFolderOptions o;
+  o.earlierOutput = recorded;
+  {
+    OutputFolder folder(root_ / "out", o);
+    put(folder.staging() / "a.txt", "new");
+  }  // no commit: a failed run
+  EXPECT_EQ(read(root_ / "out/a.txt"), "old");
+  for (const auto& e : fs::directory_iterator(root_)) EXPECT_EQ(e.path().filename(), "out") << "left behind: " << e.path();
+}
+
+TEST_F(OutputFolderTest, AFileAnInputTheCurrentFolderAndAForeignFolderAreRefused) {
+  put(root_ / "file.txt", "mine");
+  EXPECT_NE(refusal(root_ / "file.txt").find("is a file, not a folder"), std::string::npos);
+  EXPECT_EQ(read(root_ / "file.txt"), "mine");
+
+  put(root_ / "cast1/session.txt", "points");
+  OutputFolderOptions withInput;
+  withInput.inputs = {root_ / "cast1/session.txt"};
+  withInput.force = true;  // not even with --force
+  const std::string holds = refusal(root_ / "cast1", withInput);
+  EXPECT_NE(holds.find("holds the input " + (root_ / "cast1/session.txt").string()), std::string::npos) << holds;
+  EXPECT_NE(refusal(root_, withInput).find("holds the input"), std::string::npos) << "a folder above the input";
+  EXPECT_EQ(read(root_ / "cast1/session.txt"), "points");
+
+  const fs::path here = fs::current_path();
+  fs::current_path(root_ / "cast1");
+  const std::string dot = refusal(".");
+  const std::string up = refusal("..");
+  fs::current_path(here);
+  EXPECT_NE(dot.find("is the current folder or holds it"), std::string::npos) << dot;
+  EXPECT_NE(up.find("is the current folder or holds it"), std::string::npos) << up;
+
+  put(root_ / "notes/todo.txt", "call the lab");
+  EXPECT_NE(refusal(root_ / "notes").find("is not empty and is no earlier bodymodel output"), std::string::npos);
+  EXPECT_EQ(read(root_ / "notes/todo.txt"), "call the lab");
+}
+
+TEST_F(OutputFolderTest, ForceWritesIntoAForeignFolderAndKeepsItsFiles) {
+  put(root_ / "notes/todo.txt", "call the lab");
+  OutputFolderOptions o;
+  o.force = true;
+  OutputFolder folder(root_ / "notes", o);
+  put(folder.staging() / "a.txt", "new");
+  folder.commit();
+  EXPECT_EQ(read(root_ / "notes/a.txt"), "new");
+  EXPECT_EQ(read(root_ / "notes/todo.txt"), "call the lab");
+}
+
+TEST_F(OutputFolderTest, AnEarlierOutputIsReplacedFileByFileKeepingWhatTheUserAdded) {
+  put(root_ / "out/record.txt", "a.txt stale.txt");
+  put(root_ / "out/a.txt", "old");
+  put(root_ / "out/stale.txt", "old, not written again");
+  put(root_ / "out/notes.txt", "the user's");
+  OutputFolderOptions o;
+  o.earlierOutput = recorded;
+  OutputFolder folder(root_ / "out", o);
+  put(folder.staging() / "a.txt", "new");
+  put(folder.staging() / "record.txt", "a.txt");
+  folder.commit("record.txt");
+  EXPECT_EQ(read(root_ / "out/a.txt"), "new");
+  EXPECT_EQ(read(root_ / "out/record.txt"), "a.txt");
+  EXPECT_FALSE(fs::exists(root_ / "out/stale.txt"));
+  EXPECT_EQ(read(root_ / "out/notes.txt"), "the user's");
+  EXPECT_FALSE(fs::exists(folder.staging()));
+}
+
+TEST_F(OutputFolderTest, AnEmptyFolderIsUsedAsItIs) {
+  fs::create_directories(root_ / "empty");
+  OutputFolder folder(root_ / "empty");
+  put(folder.staging() / "a.txt", "new");
+  folder.commit();
+  EXPECT_EQ(read(root_ / "empty/a.txt"), "new");
+}
