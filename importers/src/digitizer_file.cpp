@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "bodymodel/importers/digitizer.hpp"
+#include "bodymodel/importers/input_file.hpp"
 #include "bodymodel/units.hpp"
 #include "digitizer_parse.hpp"
 
@@ -22,15 +23,6 @@ std::string lowercaseExtension(const std::filesystem::path& path) {
   return ext;
 }
 
-// Io error unless `path` is a readable regular file.
-void requireReadableFile(const std::filesystem::path& path) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) throwIoError(path.string(), "cannot read: no such file");
-  if (std::filesystem::is_directory(status)) throwIoError(path.string(), "cannot read: is a directory, expected a file");
-  std::ifstream probe(path, std::ios::binary);
-  if (!probe) throwIoError(path.string(), "cannot read: permission denied or unreadable");
-}
 
 }  // namespace
 
@@ -48,7 +40,7 @@ DigitizedSession readDigitizerFile(const std::filesystem::path& path, const Impo
                     "unknown digitizer file extension '" + path.extension().string() +
                         "'; expected .txt .asc .dat .xyz (MicroScribe text), .csv, .obj, .stp/.step or .igs/.iges");
 
-  requireReadableFile(path);
+  requireInputFile(path, options.maxFileBytes);
   if (reader == nullptr) {  // IGES: OCC reads the file itself; check it is not binary first
     std::ifstream in(path, std::ios::binary);
     const std::string bytes = detail::readWholeStream(in, name);

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/importers/input_file.hpp"
 #include "child_guard.hpp"
 
 namespace bodymodel {
@@ -314,8 +315,8 @@ Mesh importGuarded(const std::function<Mesh()>& import, bool mayBeZip, const std
 }  // namespace
 
 Mesh readMesh(const std::filesystem::path& path) {
+  requireInputFile(path, kMaxMeshBytes);
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throwIoError(path.string(), "cannot open the file (no such file)");
   if (std::filesystem::file_size(path, ec) == 0 && !ec)
     throwInputError(SourceLocation{path.string(), 0, 0}, "the file is empty; expected a mesh");
   {

@@ -1,5 +1,7 @@
 #include "bodymodel/importers/recipe_reader.hpp"
 
+#include "bodymodel/importers/input_file.hpp"
+
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
@@ -102,6 +104,7 @@ Recipe readRecipe(std::istream& in, const std::string& sourceName, const std::fi
 }
 
 Recipe readRecipeFile(const std::filesystem::path& path) {
+  requireInputFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throwIoError(path.string(), "cannot open the recipe");
   return readRecipe(in, path.string(), path.parent_path());

@@ -7,6 +7,7 @@
 // message starts with "FILE:LINE:" and says what was expected. The readers check syntax and
 // magnitudes only; geometric checks (too few points, missing rails, duplicates) belong to the
 // curve model.
+#include <cstdint>
 #include <filesystem>
 #include <iosfwd>
 #include <string>
@@ -19,6 +20,7 @@ namespace bodymodel {
 struct ImportOptions {
   double scaleToMm = 1.0;             // multiply every coordinate by this (25.4 for inches)
   double maxAbsCoordinateMm = 5000.0; // |coordinate| beyond this (after scaling) is an absurd magnitude
+  std::uintmax_t maxFileBytes = 256ull << 20;  // readDigitizerFile: a larger file is refused (bytes)
 };
 
 // MicroScribe text (.txt .asc .dat .xyz): no header; point lines of 3 numbers (x y z) or 6
