@@ -1,7 +1,10 @@
 #include "bodymodel/exporters/output_folder.hpp"
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <set>
 #include <string>
@@ -42,6 +45,27 @@ bool emptyFolder(const fs::path& p) {
   return fs::is_empty(p, ec) && !ec;
 }
 
+// Staging folders of runs that were killed (".NAME.partial-PID" whose process is gone), and the
+// ".NAME.old-PID" folders an earlier version left, are removed before a new run stages its files.
+void removeLeftovers(const fs::path& destination) {
+  fs::path absolute = fs::absolute(destination).lexically_normal();
+  if (absolute.filename().empty()) absolute = absolute.parent_path();
+  const std::string name = absolute.filename().string();
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(absolute.parent_path(), ec)) {
+    const std::string other = entry.path().filename().string();
+    for (const std::string tag : {"." + name + ".partial-", "." + name + ".old-"}) {
+      if (other.rfind(tag, 0) != 0 || other.size() == tag.size()) continue;
+      const std::string pid = other.substr(tag.size());
+      if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+      const auto owner = static_cast<pid_t>(std::stol(pid));
+      if (owner == ::getpid() || (::kill(owner, 0) == 0 || errno == EPERM)) continue;  // still running
+      std::error_code ignored;
+      fs::remove_all(entry.path(), ignored);
+    }
+  }
+}
+
 }  // namespace
 
 OutputFolder::OutputFolder(fs::path destination, OutputFolderOptions options) : destination_(std::move(destination)) {
@@ -67,6 +91,7 @@ OutputFolder::OutputFolder(fs::path destination, OutputFolderOptions options) : 
     if (earlier) earlierFiles_ = *earlier;
     replaceWhole_ = false;
   }
+  removeLeftovers(destination_);
   staging_ = siblingName(destination_, "partial");
   fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);

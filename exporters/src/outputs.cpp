@@ -57,6 +57,11 @@ void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMe
                {"validation", validationJson(g.validation)}};
     plan.push_back({path, std::move(entry), static_cast<double>(g.validation.triangles),
                     [&m, &g, f](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f)); }});
+    if (f == OutputFormat::Gltf) {  // the buffer the .gltf refers to, written with it
+      const std::string buffer = fs::path(path).replace_extension(".bin").string();
+      plan.push_back({buffer, json{{"path", buffer}, {"kind", "buffer"}, {"format", "bin"}, {"of", path}}, 0.0,
+                      [](const fs::path&) {}});
+    }
   }
 }
 
@@ -244,7 +249,14 @@ std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, c
   folderOptions.earlierOutput = earlierBuildOutput;
   OutputFolder folder(dir, folderOptions);
   const fs::path staging = folder.staging();
-  writeConcurrently(outputs, staging, resolveThreads(options.threads));
+  try {
+    writeConcurrently(outputs, staging, resolveThreads(options.threads));
+  } catch (const Error& e) {
+    // Name the file the user asked for, not the staging folder it was being written in.
+    const std::string where = e.where().file;
+    if (e.kind() != ErrorKind::Io || where.rfind(staging.string(), 0) != 0) throw;
+    throwIoError((dir / fs::path(where).lexically_relative(staging)).string(), e.message());
+  }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   writeTextFile(staging / "manifest.json", manifestText(m, outputs, ms));
   folder.commit("manifest.json");

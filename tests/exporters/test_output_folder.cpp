@@ -1,6 +1,7 @@
 // The output folder is the user's: what OutputFolder refuses, what it replaces, and that it
 // never deletes a file it did not write or touches an input.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -139,4 +140,23 @@ TEST_F(OutputFolderTest, AnEmptyFolderIsUsedAsItIs) {
   put(folder.staging() / "a.txt", "new");
   folder.commit();
   EXPECT_EQ(read(root_ / "empty/a.txt"), "new");
+}
+
+// A killed run leaves its staging folder behind; the next run into the same folder removes it,
+// and leaves alone the staging folder of a run that is still going.
+TEST_F(OutputFolderTest, StagingFoldersOfKilledRunsAreRemoved) {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);  // its pid now names no process
+  const fs::path dead = root_ / (".out.partial-" + std::to_string(child));
+  const fs::path oldStyle = root_ / (".out.old-" + std::to_string(child));
+  const fs::path alive = root_ / (".out.partial-" + std::to_string(::getppid()));
+  const fs::path otherFolder = root_ / (".notes.partial-" + std::to_string(child));
+  for (const fs::path& p : {dead, oldStyle, alive, otherFolder}) put(p / "print.stl", "half written");
+  OutputFolder folder(root_ / "out");
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_FALSE(fs::exists(oldStyle));
+  EXPECT_TRUE(fs::exists(alive));
+  EXPECT_TRUE(fs::exists(otherFolder)) << "another destination's staging folder is not ours to remove";
 }

@@ -50,11 +50,13 @@ TEST(Outputs, EveryWrittenFileIsListedWithCountsThatReimport) {
   EXPECT_EQ(listed.size() + 1, paths.size());
   for (const auto& entry : fs::directory_iterator(out)) {
     const std::string name = entry.path().filename().string();
-    if (name == "manifest.json" || entry.path().extension() == ".bin") continue;  // .bin: glTF buffers
+    if (name == "manifest.json") continue;
     EXPECT_TRUE(listed.count(name)) << name << " written but not in the manifest";
   }
   for (const auto& p : listed) EXPECT_TRUE(fs::exists(out / p)) << p;
   EXPECT_EQ((*output(m, "low-15x6.obj"))["grid"], nlohmann::json({15, 6}));
+  ASSERT_TRUE(output(m, "low-15x6.bin"));
+  EXPECT_EQ((*output(m, "low-15x6.bin"))["of"], "low-15x6.gltf");
   for (const std::string f : {"low-15x6.obj", "low-15x6.ply", "low-15x6.off", "high-70x22.obj", "high-70x22.ply"}) {
     const Mesh mesh = readMesh(out / f);
     const auto* o = output(m, f);
