@@ -136,6 +136,8 @@ json qualityJson(const BodyModel& m) {
   q["points"] = raw.points;
   q["surface_to_curves_max_mm"] = m.surface.curveMaxMm;
   q["surface_to_swept_grid_max_mm"] = m.surface.gridFitMaxMm;
+  q["surface_tolerance_mm"] = m.surface.toleranceMm;
+  q["surface_within_tolerance"] = m.surface.withinTolerance();
   json curves = json::array();
   for (const auto& c : raw.curves)
     curves.push_back({{"curve", c.curve}, {"role", toString(c.role)}, {"points", c.points}, {"rms_mm", c.rmsMm}, {"max_mm", c.maxMm}});
@@ -144,7 +146,8 @@ json qualityJson(const BodyModel& m) {
   for (const auto& w : raw.worst) worst.push_back({{"source", w.source.str()}, {"curve", w.curve}, {"distance_mm", w.distanceMm}});
   q["worst_points"] = worst;
   const MeshValidation& v = m.print.validation;
-  q["print"] = {{"max_chord_mm", m.print.mesh.max_chord_mm}, {"tolerance_mm", m.print.mesh.tolerance_mm}, {"watertight", v.closed},
+  q["print"] = {{"max_chord_mm", m.print.mesh.max_chord_mm}, {"tolerance_mm", m.print.mesh.tolerance_mm},
+                {"within_tolerance", m.print.mesh.max_chord_mm <= m.print.mesh.tolerance_mm}, {"watertight", v.closed},
                 {"parts", v.parts}, {"degenerate_faces", v.degenerateFaces}, {"self_intersecting", v.selfIntersecting},
                 {"triangles", v.triangles}, {"volume_mm3", v.volume ? *v.volume : 0.0}, {"area_mm2", v.area}};
   q["solid"] = {{"volume_mm3", m.solid.volumeMm3}, {"area_mm2", m.solid.areaMm2}};

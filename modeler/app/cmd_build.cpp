@@ -20,6 +20,7 @@ struct BuildArguments {
   int jobs = 0;
   bool quiet = false, verbose = false;
   bool force = false;
+  bool strict = false;
 };
 
 // --verbose: each stage as it starts and ends, on stderr.
@@ -56,6 +57,7 @@ void runBuild(const BuildArguments& a) {
   StderrProgress progress;
   BuildOptions options;
   options.threads = a.jobs;
+  options.strict = a.strict;
   const BodyModel model = build(resolveRecipe(a.input), options, a.verbose ? &progress : nullptr);
   WriteOptions write;
   write.threads = a.jobs;
@@ -75,6 +77,7 @@ void addBuildCommand(CLI::App& app) {
                   "output folder: new, empty or an earlier build's (all or nothing; never one holding an input; default ./out)");
   sub->add_flag("--force", a->force, "write into a non-empty folder that is no earlier build (its other files are kept)");
   sub->add_option("--jobs", a->jobs, "worker threads (default: every core the machine has)")->check(CLI::PositiveNumber);
+  sub->add_flag("--strict", a->strict, "a tolerance not met is an error (otherwise a warning with its figures)");
   sub->add_flag("--quiet", a->quiet, "print nothing on success");
   sub->add_flag("--verbose", a->verbose, "show progress and per-stage timings");
   sub->callback([a] { runBuild(*a); });

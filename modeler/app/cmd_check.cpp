@@ -51,10 +51,16 @@ void printDeviation(const BodySurface& body) {
                body.raw.worst[i].distanceMm);
 }
 
-void runCheck(const InputArguments& args) {
+struct CheckArguments {
+  InputArguments input;
+  bool strict = false;
+};
+
+void runCheck(const CheckArguments& args) {
   BuildOptions options;
   options.stopAfter = BuildStage::Sweep;
-  const BodyModel m = build(resolveRecipe(args), options);
+  options.strict = args.strict;
+  const BodyModel m = build(resolveRecipe(args.input), options);
   printCurves(m);
   printDeviation(m.surface);
   if (!m.warnings.empty()) {
@@ -67,9 +73,10 @@ void runCheck(const InputArguments& args) {
 }  // namespace
 
 void addCheckCommand(CLI::App& app) {
-  auto args = std::make_shared<InputArguments>();
+  auto args = std::make_shared<CheckArguments>();
   auto* sub = app.add_subcommand("check", "validate inputs only; prints what was found");
-  addInputOptions(*sub, *args);
+  addInputOptions(*sub, args->input);
+  sub->add_flag("--strict", args->strict, "a tolerance not met is an error (otherwise a warning with its figures)");
   sub->callback([args] { runCheck(*args); });
 }
 

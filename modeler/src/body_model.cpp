@@ -49,6 +49,29 @@ class StageClock {
   std::mutex mutex_;
 };
 
+// A tolerance that is not met: a warning with its figures, or with `strict` an error.
+void toleranceMissed(BodyModel& m, bool strict, const std::string& what) {
+  if (strict) throwGeometryError(what + " (--strict makes this an error)");
+  m.warnings.push_back({{}, what});
+}
+
+void checkSurfaceTolerance(BodyModel& m, bool strict) {
+  const BodySurface& s = m.surface;
+  if (s.withinTolerance()) return;
+  toleranceMissed(m, strict,
+                  fmt::format("the surface reproduces the faired curves within {:.3f} mm and its swept grid within {:.3f} mm, "
+                              "over the tolerance of {:.3f} mm (tolerances.surface_mm) after every refinement ({}x{} control "
+                              "points); the sections may change too abruptly",
+                              s.curveMaxMm, s.gridFitMaxMm, s.toleranceMm, s.controlPointsAround, s.controlPointsAlong));
+}
+
+void checkPrintTolerance(BodyModel& m, bool strict) {
+  const PrintMesh& p = m.print.mesh;
+  if (p.max_chord_mm <= p.tolerance_mm) return;
+  toleranceMissed(m, strict, fmt::format("the print mesh lies up to {:.5f} mm from the surface, over its chord tolerance of "
+                                         "{:.5f} mm (tolerances.print_mm)", p.max_chord_mm, p.tolerance_mm));
+}
+
 void requirePrintable(const MeshValidation& v) {
   if (!v.closed || v.parts != 1 || v.degenerateFaces != 0 || v.selfIntersecting || !v.orientedOutward)
     throw Error(ErrorKind::Internal,
@@ -68,7 +91,7 @@ GridMeshResult gridMesh(StageClock& clock, const Geom_BSplineSurface& surface, c
 
 // The points' deviation, the solid, the grid meshes and the print mesh depend only on the
 // surface: all but the print mesh and its self-intersection test, the longest, run beside it.
-void buildMeshesAndSolid(BodyModel& m, StageClock& clock, int threads, bool requireValidPrint) {
+void buildMeshesAndSolid(BodyModel& m, StageClock& clock, int threads, bool requireValidPrint, bool strict) {
   const Geom_BSplineSurface& surface = *m.surface.surface;
   auto side = [&] {
     m.surface.raw = clock.run("point deviation", [&] { return measureDeviation(surface, m.curves); });
@@ -91,6 +114,7 @@ void buildMeshesAndSolid(BodyModel& m, StageClock& clock, int threads, bool requ
   }
   sideTask.get();
   if (requireValidPrint) requirePrintable(m.print.validation);
+  checkPrintTolerance(m, strict);
 }
 
 }  // namespace
@@ -120,8 +144,9 @@ BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const B
     // the meshes (stage "point deviation"); `check` stops after the sweep and waits for them.
     sweepOptions.measurePoints = options.stopAfter == BuildStage::Sweep;
     m.surface = clock.run("sweep", [&] { return sweepSurface(m.curves, sweepOptions); });
+    checkSurfaceTolerance(m, options.strict);
     if (options.stopAfter == BuildStage::All)
-      buildMeshesAndSolid(m, clock, threads, options.requireValidPrintMesh);
+      buildMeshesAndSolid(m, clock, threads, options.requireValidPrintMesh, options.strict);
   }
   if (recipe.photos.lateral || recipe.photos.dorsal)
     m.warnings.push_back({{}, "reference photos are not used yet: the correction stage is not built; the curves are swept as digitized"});

@@ -308,10 +308,8 @@ GridFit fitSweptGrid(const SweptGrid& grid, const std::vector<double>& stations,
         fitTensor(grid, nu, automatic ? alongKnots(nv - 3, stations) : alongKnots(nv - 3, {}), resolveThreads(o.threads));
     const GridFit result{makeOccSurface(f.u, f.v, f.poles), nu, f.v.poles, f.errorMm};
     if (!automatic || f.errorMm <= o.toleranceMm) return result;
-    if (round >= o.maxRefinements || (nu >= n / 2 && nv >= rCount / 2)) {
-      throwGeometryError(fmt::format("the surface cannot reproduce the swept curves within {:.3f} mm (reached {:.3f} mm with {}x{} "
-                                     "control points); the sections may change too abruptly", o.toleranceMm, f.errorMm, nu, nv));
-    }
+    // Out of refinements: the closest fit, flagged; whoever asked decides whether that is an error.
+    if (round >= o.maxRefinements || (nu >= n / 2 && nv >= rCount / 2)) return result;
     if (f.rowErrorMm > 0.5 * o.toleranceMm) nu = static_cast<int>(std::ceil(nu * 1.4));
     if (f.errorMm - f.rowErrorMm > 0.5 * o.toleranceMm || f.rowErrorMm <= 0.5 * o.toleranceMm)
       nv = static_cast<int>(std::ceil(nv * 1.4));
@@ -354,6 +352,7 @@ BodySurface sweepSurface(const CurveSet& set, const SweepOptions& o) {
   result.controlPointsAround = fit.controlPointsAround;
   result.controlPointsAlong = fit.controlPointsAlong;
   result.gridFitMaxMm = fit.gridFitMaxMm;
+  result.toleranceMm = o.toleranceMm;
   result.curveMaxMm = curveDeviation(*result.surface, sections, result.stations, grid.us, rails);
   if (o.measurePoints) result.raw = measureDeviation(*result.surface, set);
   return result;

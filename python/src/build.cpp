@@ -18,6 +18,7 @@ namespace bodymodel::python {
 namespace {
 
 constexpr const char* kThreadsKeyword = "threads";
+constexpr const char* kStrictKeyword = "strict";
 
 std::string typeName(py::handle value) { return py::str(py::type::handle_of(value).attr("__name__")); }
 
@@ -117,6 +118,12 @@ py::object buildModel(const py::object& inputs, const py::kwargs& keywords) {
       options.threads = threadsValue(py::reinterpret_borrow<py::object>(value));
       continue;
     }
+    if (keyword == kStrictKeyword) {
+      if (!py::isinstance<py::bool_>(value))
+        throw py::type_error(fmt::format("build(): keyword 'strict' must be a bool, got {}", typeName(value)));
+      options.strict = value.cast<bool>();
+      continue;
+    }
     const RecipeOption& option = optionNamed(keyword);
     set.push_back({&option, optionValue(option, keyword, py::reinterpret_borrow<py::object>(value)), {"keyword " + keyword, 0, 0}});
   }
@@ -144,7 +151,8 @@ void bindBuild(py::module_& module) {
              "    digitizer_mm=0.2, rail_contact_mm=1.0, surface_mm=0.05, print_mm=0.0042, maintain_height=True,\n"
              "    low='15x6', high='70x22', print_triangles=100000, formats=['stl', 'step'], files=[...].\n"
              "    Numbers take float or int, counts int, flags bool, text str, lists a list of str.\n"
-             "threads: worker threads, 0 (default) = every core.\n\n"
+             "threads: worker threads, 0 (default) = every core.\n"
+             "strict: a tolerance not met is an error (bodymodel.Error) instead of a warning in Model.warnings.\n\n"
              "Raises TypeError for an unknown keyword or a value of the wrong type, and bodymodel.Error for bad input\n"
              "(naming the file and line, or the keyword) and impossible shapes. The GIL is released while building.");
 }

@@ -239,6 +239,15 @@ class Keywords(unittest.TestCase):
         self.assertEqual(m.recipe["tolerances.surface_mm"], 1.0)
         self.assertAlmostEqual(len(m.print_mesh.triangles), 20000, delta=200)  # within 1 %
 
+    def test_strict_turns_a_missed_tolerance_into_an_error(self):
+        relaxed = bodymodel.build(RECIPE, surface_mm=0.01)
+        self.assertTrue(any("tolerances.surface_mm" in w for w in relaxed.warnings))
+        with self.assertRaises(bodymodel.Error) as caught:
+            bodymodel.build(RECIPE, surface_mm=0.01, strict=True)
+        self.assertIn("tolerances.surface_mm", str(caught.exception))
+        with self.assertRaises(TypeError):
+            bodymodel.build(RECIPE, strict="yes")
+
     def test_unknown_keyword_raises_type_error_naming_it(self):
         with self.assertRaisesRegex(TypeError, "'print_tolerance'"):
             bodymodel.build(RECIPE, print_tolerance=0.01)

@@ -132,3 +132,27 @@ TEST(Pipeline, BadInputIsOneErrorNamingFileAndLine) {
   r.print.targetTriangles = 10;
   EXPECT_THROW(build(r), Error);
 }
+
+// A tolerance that cannot be met is a warning with its figures and a complete model; with
+// strict it is an error naming the recipe key.
+TEST(Pipeline, AMissedToleranceWarnsWithFiguresOrWithStrictFails) {
+  Recipe r = recipeFromInputs({kRecipe});
+  r.sweep.toleranceMm = 0.01;  // the faired curves lie about 0.03 mm from any surface through the swept grid
+  const BodyModel m = build(r);
+  EXPECT_FALSE(m.surface.withinTolerance());
+  EXPECT_EQ(m.low.mesh.faces.size(), 90u);
+  bool warned = false;
+  for (const auto& w : m.warnings) warned |= w.message.find("over the tolerance of 0.010 mm (tolerances.surface_mm)") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_TRUE(sample().surface.withinTolerance());
+  BuildOptions strict;
+  strict.strict = true;
+  strict.stopAfter = BuildStage::Sweep;
+  try {
+    build(r, strict);
+    FAIL() << "strict accepted a missed tolerance";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Geometry);
+    EXPECT_NE(std::string(e.what()).find("tolerances.surface_mm"), std::string::npos) << e.what();
+  }
+}

@@ -40,6 +40,8 @@ struct BuildOptions {
   BuildStage stopAfter = BuildStage::All;
   bool requireValidPrintMesh = true;    // a print mesh that is not closed, outward and free of
                                         // self-intersections is an error (it would not print)
+  bool strict = false;                  // a tolerance not met (surface to the curves, print mesh
+                                        // chord) is an error; otherwise a warning with its figures
 };
 
 // Told about each stage as it starts and ends (for progress on a terminal). Calls may come

@@ -67,11 +67,17 @@ struct BodySurface {
   int controlPointsAlong = 0;
   double gridFitMaxMm = 0.0;            // largest distance of the surface from the swept grid
   double curveMaxMm = 0.0;              // largest distance of the surface from the faired curves
+  double toleranceMm = 0.0;             // what the sweep was asked for (SweepOptions::toleranceMm)
   SurfaceDeviation raw;                 // the digitized points against the surface
+
+  // The surface reproduces the swept grid and the faired curves within the tolerance. When the
+  // automatic refinement runs out first, the closest surface is still returned, flagged here.
+  bool withinTolerance() const { return gridFitMaxMm <= toleranceMm && curveMaxMm <= toleranceMm; }
 };
 
 // Throws a geometry error (naming the curve's file:line) for sections that would make the
-// surface self-intersect, seams that cannot be placed, and rails that cross.
+// surface self-intersect, seams that cannot be placed, and rails that cross. A tolerance that
+// is not met is no error here: see BodySurface::withinTolerance.
 BodySurface sweepSurface(const CurveSet& curves, const SweepOptions& options = {});
 
 // Distance of every kept digitized point of `curves` to `surface` (closest points).
