@@ -64,6 +64,9 @@ void runBuild(const BuildArguments& a) {
   write.force = a.force;
   const auto files = writeOutputs(model, a.output, write);
   if (!a.quiet) printSummary(model, files.size(), a.output);
+  // Quiet means no summary, not no warnings: those go to stderr.
+  if (a.quiet)
+    for (const auto& w : model.warnings) fmt::print(stderr, "warning: {}\n", w.str());
   std::fflush(stdout);
 }
 

@@ -107,7 +107,13 @@ void addSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   auto* sub = app.add_subcommand("simulate", "write a simulated cast session with its ground truth, reference photo and recipe");
   sub->add_option("--species", args->species, "species of the truth body (albifrons)");
-  sub->add_option("--seed", args->options.seed, "random seed (default 1)");
+  sub->add_option("--seed", args->options.seed, "random seed, a whole number >= 0 (default 1)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            return text.find_first_not_of("0123456789") == std::string::npos && !text.empty() ? std::string()
+                                                                                               : "expected a whole number >= 0, found " + text;
+          },
+          "SEED"));
   sub->add_option("--sections", args->options.sectionCount, "number of cross-sections, 2..60 (default 15)");
   sub->add_option("--noise-mm", args->options.noiseMm, "3-D RMS digitizer noise in mm (default 0.2)");
   sub->add_option("--units", args->options.units, "file units: mm or in (default mm)");

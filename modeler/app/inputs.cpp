@@ -9,7 +9,8 @@
 namespace bodymodel::app {
 
 void addInputOptions(CLI::App& command, InputArguments& args) {
-  command.add_option("INPUT", args.inputs, "a recipe (.toml) and/or digitizer files (.txt .csv .obj .igs .stp)")->required();
+  // Not ->required(): a missing INPUT is reported after unknown options (resolveRecipe).
+  command.add_option("INPUT", args.inputs, "a recipe (.toml) and/or digitizer files (.txt .csv .obj .igs .stp); required");
   const Recipe defaults;
   for (const RecipeOption& option : recipeOptions()) {
     if (option.flag.empty()) continue;
@@ -22,6 +23,8 @@ void addInputOptions(CLI::App& command, InputArguments& args) {
 }
 
 Recipe resolveRecipe(const InputArguments& args) {
+  if (args.inputs.empty())
+    throwInputError({"command line", 0, 0}, "no INPUT: expected a recipe (.toml) or digitizer files (.txt .csv .obj .igs .stp)");
   std::vector<std::filesystem::path> inputs(args.inputs.begin(), args.inputs.end());
   Recipe recipe = recipeFromInputs(inputs);
   const SourceLocation cli{"command line", 0, 0};

@@ -20,6 +20,12 @@ int main(int argc, char** argv) {
   bodymodel::app::addSimulateCommand(app);
   bodymodel::app::addBuildCommand(app);
   bodymodel::app::addInspectCommand(app);
+  bodymodel::app::addHelpCommand(app);
+  // Usage errors look like every other error: "error: ..." on stderr, exit status 2.
+  app.failure_message([](const CLI::App* failed, const CLI::Error& e) {
+    return "error: " + std::string(e.what()) + "\n(run 'bodymodel " +
+           (failed && failed->get_parent() ? failed->get_name() + " " : std::string()) + "--help' for the options)\n";
+  });
   try {
     app.parse(argc, argv);  // subcommand callbacks run inside parse()
   } catch (const CLI::ParseError& e) {

@@ -15,27 +15,15 @@
 #include <vector>
 
 #include "output_folder_support.hpp"
+#include "app/program_run.hpp"
 #include "bodymodel/importers/mesh_reader.hpp"
 #include "bodymodel/recipe_options.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-struct ProgramRun {
-  int status = -1;
-  std::string out;
-};
-
-ProgramRun run(const std::string& arguments) {
-  ProgramRun r;
-  const std::string command = std::string(BODYMODEL_BINARY_PATH) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  while (pipe && fgets(buffer, sizeof buffer, pipe)) r.out += buffer;
-  const int raw = pipe ? pclose(pipe) : -1;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+using bodymodel::test::ProgramRun;
+ProgramRun run(const std::string& arguments) { return bodymodel::test::runProgram(arguments); }
 
 std::string bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -1,0 +1,65 @@
+// Command-line conventions: every usage error is one "error: ..." line and exit status 2, an
+// unknown option is named before a missing input, `help COMMAND` works, and --quiet keeps the
+// warnings (on stderr).
+#include <gtest/gtest.h>
+#include <filesystem>
+#include <string>
+
+#include "app/program_run.hpp"
+#include "output_folder_support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using bodymodel::test::ProgramRun;
+ProgramRun program(const std::string& arguments, const std::string& redirect = "2>&1") {
+  return bodymodel::test::runProgram(arguments, redirect);
+}
+
+const std::string kRecipe = std::string(BODYMODEL_SOURCE_DIR) + "/samples/albifrons/recipe.toml";
+
+}  // namespace
+
+TEST(CommandLine, AnUnknownOptionIsNamedBeforeAMissingInput) {
+  const ProgramRun r = program("build --bogus");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out.rfind("error: ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("--bogus"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("INPUT"), std::string::npos) << r.out;
+  const ProgramRun none = program("build");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_EQ(none.out.rfind("error: command line: no INPUT", 0), 0u) << none.out;
+  const ProgramRun unknown = program("frobnicate");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_EQ(unknown.out.rfind("error: ", 0), 0u) << unknown.out;
+}
+
+TEST(CommandLine, HelpOfACommandIsItsOptions) {
+  const ProgramRun r = program("help build");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("--print-tolerance"), std::string::npos) << r.out;
+  EXPECT_EQ(program("help").status, 0);
+  const ProgramRun bad = program("help frobnicate");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("no command 'frobnicate'"), std::string::npos) << bad.out;
+}
+
+TEST(CommandLine, ANegativeSeedIsAUsageError) {
+  const fs::path out = bodymodel::test::scratchPath("cli", "seed");
+  const ProgramRun r = program("simulate --seed -1 -o " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("error: --seed: expected a whole number >= 0, found -1"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CommandLine, QuietPrintsNoSummaryButKeepsTheWarningsOnStderr) {
+  const fs::path out = bodymodel::test::scratchPath("cli", "quiet");
+  const ProgramRun stdoutOnly = program("build " + kRecipe + " -o " + out.string() + " --quiet", "2>/dev/null");
+  EXPECT_EQ(stdoutOnly.status, 0);
+  EXPECT_EQ(stdoutOnly.out, "");
+  const ProgramRun stderrOnly = program("build " + kRecipe + " -o " + out.string() + " --quiet", "2>&1 1>/dev/null");
+  EXPECT_EQ(stderrOnly.status, 0);
+  EXPECT_NE(stderrOnly.out.find("warning: reference photos are not used yet"), std::string::npos) << stderrOnly.out;
+  fs::remove_all(out);
+}
