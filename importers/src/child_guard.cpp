@@ -128,8 +128,10 @@ std::optional<std::string> readUntilClosed(int fd, std::chrono::steady_clock::ti
   std::string bytes;
   char buffer[1 << 16];
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) return std::nullopt;
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return std::nullopt;
+    // Rounded up: a truncated wait would end the child up to a millisecond before its time.
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - now);
     pollfd wait{fd, POLLIN, 0};
     const int ready = ::poll(&wait, 1, static_cast<int>(std::min<std::int64_t>(left.count(), 1'000'000)));
     if (ready < 0 && errno == EINTR) continue;

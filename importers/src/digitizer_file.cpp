@@ -24,6 +24,17 @@ std::string lowercaseExtension(const std::filesystem::path& path) {
 }
 
 
+// A file that holds one unnamed curve is named after the file: a lab that traces each curve
+// into its own file ("dorsal.txt", "section 7.txt") names them by the file names.
+DigitizedSession namedAfterFile(DigitizedSession session, const std::filesystem::path& path) {
+  if (session.curves.size() == 1 && session.curves[0].name.empty()) {
+    DigitizedCurve& c = session.curves[0];
+    c.name = path.stem().string();
+    if (c.role == CurveRole::Unknown) c.role = roleFromName(c.name);
+  }
+  return session;
+}
+
 }  // namespace
 
 DigitizedSession readDigitizerFile(const std::filesystem::path& path, const ImportOptions& options) {
@@ -47,11 +58,11 @@ DigitizedSession readDigitizerFile(const std::filesystem::path& path, const Impo
     detail::requireNoNulBytes(bytes, name);
     if (detail::trim(bytes).empty())
       throwInputError(SourceLocation{name, 1, 0}, "no curves (empty file); expected an IGES file");
-    return detail::readIgesFile(name, name, options);
+    return namedAfterFile(detail::readIgesFile(name, name, options), path);
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throwIoError(name, "cannot open for reading");
-  return reader(in, name, options);
+  return namedAfterFile(reader(in, name, options), path);
 }
 
 DigitizedSession readSession(const InputOptions& input) {

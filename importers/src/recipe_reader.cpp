@@ -59,6 +59,7 @@ void readRoles(const toml::node& node, Recipe& r, const std::string& file) {
   for (const auto& [name, value] : *roles) {
     const auto* role = value.as_string();
     r.curves.roles[std::string(name.str())] = parseRole(role ? role->get() : "", at(file, value));
+    r.curves.roleSources[std::string(name.str())] = at(file, value);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "bodymodel/curve.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <cctype>
 
 #include "bodymodel/mesh.hpp"
@@ -27,6 +28,12 @@ CurveRole roleFromName(const std::string& name) {
   if (has("ventral") || has("bottom rail") || has("lower rail")) return CurveRole::VentralRail;
   if (has("section") || has("xsec") || has("cross") || has("profile") || has("slice"))
     return CurveRole::Section;
+  // Plain words for the two edges, as a lab may label them ("back", "belly line", "top").
+  std::istringstream words(lower);
+  for (std::string w; words >> w;) {
+    if (w == "back" || w == "top" || w == "upper") return CurveRole::DorsalRail;
+    if (w == "belly" || w == "bottom" || w == "lower") return CurveRole::VentralRail;
+  }
   if (has("rail")) return CurveRole::Rail;
   return CurveRole::Unknown;
 }

@@ -5,6 +5,7 @@
 #include <GCPnts_AbscissaPoint.hxx>
 #include <GeomAdaptor_Curve.hxx>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <numeric>
@@ -53,7 +54,7 @@ ClassifiedCurve classifyCurve(const DigitizedCurve& original, const CurveModelOp
   DigitizedCurve& c = w.curve;
   if (c.source.empty()) c.source = c.points.front().source;
   if (c.name.empty()) c.name = fmt::format("curve {}", ++unnamed);
-  if (const auto it = o.roles.find(original.name); it != o.roles.end()) c.role = it->second;
+  if (const auto it = o.roles.find(c.name); it != o.roles.end()) c.role = it->second;
   else if (c.role == CurveRole::Unknown) c.role = roleFromName(c.name);
   w.rawGapMm = (c.points.back().position - c.points.front().position).norm();
   const double rawLength = polylineLength(c.points, false);
@@ -62,7 +63,10 @@ ClassifiedCurve classifyCurve(const DigitizedCurve& original, const CurveModelOp
   if (c.points.size() < 2)
     throwInputError(c.source, fmt::format("curve '{}' is made only of repeated points; expected a traced curve", c.name));
   removeStylusSlips(c, o.slipDistanceMm, w.closed, warnings);
-  if (c.role == CurveRole::Unknown) c.role = w.closed ? CurveRole::Section : CurveRole::Rail;
+  if (c.role == CurveRole::Unknown) {
+    c.role = w.closed ? CurveRole::Section : CurveRole::Rail;
+    w.roleByShape = true;
+  }
   if (c.role == CurveRole::Section && c.points.size() < o.minSectionPoints)
     throwInputError(c.source, fmt::format("section '{}' has {} points; expected at least {} points around a cross-section",
                                           c.name, c.points.size(), o.minSectionPoints));
@@ -234,6 +238,36 @@ std::vector<double> xByAngle(const FairedCurve& s, int bins) {
 
 }  // namespace
 
+// Every curve named in [roles] must be one of the session's; a misspelt name would silently
+// leave a role to the shape.
+void requireRoleNamesExist(const std::vector<ClassifiedCurve>& curves, const CurveModelOptions& o) {
+  for (const auto& [name, role] : o.roles) {
+    if (std::any_of(curves.begin(), curves.end(), [&](const ClassifiedCurve& c) { return c.curve.name == name; })) continue;
+    std::vector<std::string> names;
+    for (const auto& c : curves) names.push_back("'" + c.curve.name + "'");
+    const auto where = o.roleSources.find(name);
+    throwInputError(where != o.roleSources.end() ? where->second : SourceLocation{},
+                    fmt::format("[roles] names the curve '{}', which the session does not have; its curves are {}", name,
+                                fmt::join(names, ", ")));
+  }
+}
+
+// Roles that no name decided, said once: a user who meant a rail to be a section learns here.
+void warnAboutRolesByShape(const std::vector<ClassifiedCurve>& curves, Warnings& warnings) {
+  std::vector<std::string> sections, rails;
+  SourceLocation first;
+  for (const auto& c : curves) {
+    if (!c.roleByShape) continue;
+    if (first.empty()) first = c.curve.source;
+    (c.curve.role == CurveRole::Section ? sections : rails).push_back("'" + c.curve.name + "'");
+  }
+  if (sections.empty() && rails.empty()) return;
+  warnings.push_back({first, fmt::format("roles decided by shape, as no name gives them: {} closed (sections){}{}; name the curves "
+                                         "(dorsal, ventral, section N) or set them in [roles]",
+                                         sections.size(), sections.empty() ? "" : " " + fmt::format("{}", fmt::join(sections, ", ")),
+                                         rails.empty() ? "" : fmt::format(", {} open (rails) {}", rails.size(), fmt::join(rails, ", ")))});
+}
+
 ClassifiedCurves classifyCurves(const DigitizedSession& session, const CurveModelOptions& o, Warnings& warnings) {
   ClassifiedCurves out;
   int unnamed = 0;
@@ -243,10 +277,13 @@ ClassifiedCurves classifyCurves(const DigitizedSession& session, const CurveMode
     out.curves.push_back(classifyCurve(original, o, unnamed, warnings));
   }
   if (out.curves.empty()) throwInputError(out.firstSource, "the session holds no points; expected two rails and the sections");
+  requireRoleNamesExist(out.curves, o);
+  warnAboutRolesByShape(out.curves, warnings);
   return out;
 }
 
-RailChoice pickRails(std::vector<ClassifiedCurve>& work, const CurveModelOptions& o, const SourceLocation& firstSource) {
+RailChoice pickRails(std::vector<ClassifiedCurve>& work, const CurveModelOptions& o, const SourceLocation& firstSource,
+                     Warnings& warnings) {
   RailChoice choice;
   std::vector<std::size_t> rails;
   for (std::size_t i = 0; i < work.size(); ++i) (isRail(work[i].curve.role) ? rails : choice.sections).push_back(i);
@@ -261,6 +298,11 @@ RailChoice pickRails(std::vector<ClassifiedCurve>& work, const CurveModelOptions
     std::swap(choice.dorsal, choice.ventral);
   } else if (r0 == CurveRole::Rail && r1 == CurveRole::Rail && o.up) {
     if (meanAlong(work[rails[1]].curve, *o.up) > meanAlong(work[rails[0]].curve, *o.up)) std::swap(choice.dorsal, choice.ventral);
+  } else if (r0 == CurveRole::Rail && r1 == CurveRole::Rail) {
+    warnings.push_back({work[rails[0]].curve.source,
+                        fmt::format("'{}' is taken as the dorsal rail and '{}' as the ventral one because of their order; name "
+                                    "them (dorsal, ventral), set them in [roles], or give input.up", work[rails[0]].curve.name,
+                                    work[rails[1]].curve.name)});
   }
   work[choice.dorsal].curve.role = CurveRole::DorsalRail;
   work[choice.ventral].curve.role = CurveRole::VentralRail;
@@ -427,7 +469,7 @@ CurveSet buildCurveSet(const DigitizedSession& session, const CurveModelOptions&
   set.warnings = session.warnings;
   ClassifiedCurves classified = classifyCurves(session, o, set.warnings);
   std::vector<ClassifiedCurve>& curves = classified.curves;
-  const RailChoice rails = pickRails(curves, o, classified.firstSource);
+  const RailChoice rails = pickRails(curves, o, classified.firstSource, set.warnings);
   const BodyFrameFit frame = orientRails(curves[rails.dorsal], curves[rails.ventral], o, classified.firstSource, set.warnings);
   set.digitizerToBody = frame.digitizerToBody;
   set.bodyLengthMm = frame.lengthMm;

@@ -21,6 +21,7 @@ struct ClassifiedCurve {
   DigitizedCurve curve;  // cleaned; named; role Section, Rail, DorsalRail or VentralRail
   bool closed = false;   // a section loop
   double rawGapMm = 0.0; // distance between the first and last raw points
+  bool roleByShape = false;  // no name or [roles] entry gave the role: closed or open decided it
 };
 
 struct ClassifiedCurves {
@@ -38,7 +39,8 @@ struct RailChoice {
   std::size_t dorsal = 0, ventral = 0;
   std::vector<std::size_t> sections;  // session order
 };
-RailChoice pickRails(std::vector<ClassifiedCurve>& curves, const CurveModelOptions& options, const SourceLocation& firstSource);
+RailChoice pickRails(std::vector<ClassifiedCurve>& curves, const CurveModelOptions& options, const SourceLocation& firstSource,
+                     Warnings& warnings);
 
 // Step 3: finds the body frame from the two rails (digitizer frame) and reverses their points
 // where needed so that both run snout -> tail. Warns about a body length that suggests wrong

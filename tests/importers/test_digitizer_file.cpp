@@ -58,6 +58,25 @@ TEST(DigitizerFile, ExtensionIsCaseInsensitive) {
   fs::remove(path);
 }
 
+// One curve per file, unlabelled: the file's name names the curve (and so its role).
+TEST(DigitizerFile, AFileOfOneUnnamedCurveIsNamedAfterTheFile) {
+  const fs::path dir = fs::temp_directory_path() / ("bodymodel-test-names-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "back.txt") << "1 2 3\n4 5 6\n";
+  std::ofstream(dir / "section 7.csv") << "curve,x,y,z\n,1,2,3\n,4,5,6\n";
+  std::ofstream(dir / "two.txt") << "1 2 3\n\n4 5 6\n";
+  std::ofstream(dir / "labelled.txt") << "ventral\n1 2 3\n";
+  const DigitizedSession back = readDigitizerFile(dir / "back.txt");
+  EXPECT_EQ(back.curves[0].name, "back");
+  EXPECT_EQ(back.curves[0].role, CurveRole::DorsalRail);
+  const DigitizedSession section = readDigitizerFile(dir / "section 7.csv");
+  ASSERT_EQ(section.curves.size(), 1u);
+  EXPECT_EQ(section.curves[0].role, CurveRole::Section);
+  for (const auto& c : readDigitizerFile(dir / "two.txt").curves) EXPECT_EQ(c.name, "") << "two curves: no one name for both";
+  EXPECT_EQ(readDigitizerFile(dir / "labelled.txt").curves[0].name, "ventral");
+  fs::remove_all(dir);
+}
+
 TEST(DigitizerFileErrors, MissingFileIsIoErrorNamingThePath) {
   const Error e = fileError("/nonexistent/dir/cast.txt");
   EXPECT_EQ(e.kind(), ErrorKind::Io);

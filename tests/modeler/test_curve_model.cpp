@@ -193,3 +193,33 @@ TEST(CurveModel, ThreadCountChangesNothing) {
   EXPECT_EQ(errorOf(s, one), errorOf(s, three));
   EXPECT_NE(errorOf(s, one).find(":" + std::to_string(s.curves[5].source.line) + ":"), std::string::npos) << errorOf(s, one);
 }
+
+// Roles nobody gave are said; a [roles] entry must name a curve the session has; plain words
+// for the edges are rails.
+TEST(CurveModel, RolesThatNoNameGaveAreSaidAndUnknownRoleNamesAreErrors) {
+  DigitizedSession s = makeSpindleSession();
+  for (auto& c : s.curves) c.name.clear(), c.role = CurveRole::Unknown;  // unlabelled: blank lines only
+  const CurveSet set = buildCurveSet(s);
+  std::vector<std::string> roleWarnings;
+  for (const auto& w : set.warnings)
+    if (w.message.find("roles decided by shape") != std::string::npos || w.message.find("because of their order") != std::string::npos)
+      roleWarnings.push_back(w.message);
+  ASSERT_EQ(roleWarnings.size(), 2u);
+  EXPECT_NE(roleWarnings[0].find("closed (sections)"), std::string::npos) << roleWarnings[0];
+  CurveModelOptions o;
+  o.roles["curve 99"] = CurveRole::Section;
+  o.roleSources["curve 99"] = {"fish.toml", 7, 12};
+  const std::string e = errorOf(s, o);
+  EXPECT_NE(e.find("fish.toml:7:12: [roles] names the curve 'curve 99', which the session does not have"), std::string::npos) << e;
+  // [roles] can name a generated name too.
+  CurveModelOptions byName;
+  byName.roles["curve 1"] = CurveRole::DorsalRail;
+  byName.roles["curve 2"] = CurveRole::VentralRail;
+  Warnings none;
+  for (const auto& w : buildCurveSet(s, byName).warnings) EXPECT_EQ(w.message.find("because of their order"), std::string::npos) << w.message;
+  EXPECT_EQ(roleFromName("back"), CurveRole::DorsalRail);
+  EXPECT_EQ(roleFromName("belly line"), CurveRole::VentralRail);
+  EXPECT_EQ(roleFromName("Top"), CurveRole::DorsalRail);
+  EXPECT_EQ(roleFromName("bottom edge"), CurveRole::VentralRail);
+  EXPECT_EQ(roleFromName("section 3"), CurveRole::Section);
+}

@@ -81,7 +81,10 @@ TEST(CurveModelSteps, ClassifyNamesUnnamedCurvesAndTakesRolesFromOptionsNamesThe
   EXPECT_TRUE(c.curves[1].closed);
   EXPECT_EQ(c.curves[2].curve.role, CurveRole::VentralRail) << "from the options";
   EXPECT_EQ(c.curves[3].curve.role, CurveRole::Section) << "from the name";
-  EXPECT_TRUE(warnings.empty());
+  ASSERT_EQ(warnings.size(), 1u) << "the roles the shapes decided are said, once";
+  EXPECT_NE(warnings[0].message.find("roles decided by shape, as no name gives them: 1 closed (sections) 'curve 2', 1 open (rails) 'curve 1'"),
+            std::string::npos) << warnings[0].message;
+  EXPECT_EQ(warnings[0].where.str(), "steps.txt:10");
 }
 
 TEST(CurveModelSteps, PickRailsByNameElseByTheUpAxisElseTheFirstIsDorsal) {
@@ -98,21 +101,26 @@ TEST(CurveModelSteps, PickRailsByNameElseByTheUpAxisElseTheFirstIsDorsal) {
     return c;
   };
   CurveModelOptions o;
+  Warnings warnings;
   auto named = classified("ventral rail", "dorsal rail");
-  RailChoice r = pickRails(named, o, {});
+  RailChoice r = pickRails(named, o, {}, warnings);
+  EXPECT_TRUE(warnings.empty()) << "names decided";
   EXPECT_EQ(r.dorsal, 2u);
   EXPECT_EQ(r.ventral, 0u);
   EXPECT_EQ(r.sections, (std::vector<std::size_t>{1, 3}));
   auto unnamed = classified("rail a", "rail b");
-  EXPECT_EQ(pickRails(unnamed, o, {}).dorsal, 0u) << "no names, no up axis: the first";
+  EXPECT_EQ(pickRails(unnamed, o, {}, warnings).dorsal, 0u) << "no names, no up axis: the first";
+  ASSERT_EQ(warnings.size(), 1u) << "and it says so";
+  EXPECT_NE(warnings[0].message.find("'rail a' is taken as the dorsal rail and 'rail b' as the ventral one because of their order"),
+            std::string::npos) << warnings[0].message;
   o.up = Eigen::Vector3d::UnitZ();
   unnamed = classified("rail a", "rail b");
-  r = pickRails(unnamed, o, {});
+  r = pickRails(unnamed, o, {}, warnings);
   EXPECT_EQ(r.dorsal, 2u) << "the one higher along up";
   EXPECT_EQ(unnamed[2].curve.role, CurveRole::DorsalRail);
   EXPECT_EQ(unnamed[0].curve.role, CurveRole::VentralRail);
   auto twice = classified("dorsal rail", "dorsal edge rail");
-  EXPECT_NE(errorOf([&] { pickRails(twice, o, {}); }).find("steps.txt:100: rails 'dorsal rail' and 'dorsal edge rail' are both named dorsal rail"),
+  EXPECT_NE(errorOf([&] { pickRails(twice, o, {}, warnings); }).find("steps.txt:100: rails 'dorsal rail' and 'dorsal edge rail' are both named dorsal rail"),
             std::string::npos);
 }
 

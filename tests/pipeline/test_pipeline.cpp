@@ -1,6 +1,9 @@
 // bodymodel::build on the shipped sample, called as a tracker or a notebook would: every
 // stage's result and figures, without writing a file.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
 
 #include <mutex>
 #include <set>
@@ -155,4 +158,29 @@ TEST(Pipeline, AMissedToleranceWarnsWithFiguresOrWithStrictFails) {
     EXPECT_EQ(e.kind(), ErrorKind::Geometry);
     EXPECT_NE(std::string(e.what()).find("tolerances.surface_mm"), std::string::npos) << e.what();
   }
+}
+
+// A session or photo file the recipe names but the disk lacks: the recipe line and the path
+// that was looked for.
+TEST(Pipeline, AMissingFileNamedByTheRecipeNamesTheRecipeLine) {
+  const auto dir = std::filesystem::temp_directory_path() / ("bodymodel_pipeline_missing_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "recipe.toml") << "[input]\nfiles = [\"sesion.txt\"]\n\n[photos]\nlateral = \"side.png\"\n";
+  std::filesystem::copy_file(kRecipe.parent_path() / "session.txt", dir / "session.txt");
+  const auto errorOf = [&] {
+    try {
+      build(recipeFromInputs({dir / "recipe.toml"}));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string e = errorOf();
+  EXPECT_NE(e.find((dir / "recipe.toml").string() + ":2:9: 'input.files' names sesion.txt, which does not exist (looked for " +
+                   (dir / "sesion.txt").string() + ")"),
+            std::string::npos) << e;
+  std::ofstream(dir / "recipe.toml") << "[input]\nfiles = [\"session.txt\"]\n\n[photos]\nlateral = \"side.png\"\n";
+  e = errorOf();
+  EXPECT_NE(e.find("recipe.toml:5:11: 'photos.lateral' names side.png, which does not exist"), std::string::npos) << e;
+  std::filesystem::remove_all(dir);
 }

@@ -41,6 +41,7 @@ struct CurveModelOptions {
                                       // first open curve is the dorsal rail
   SnoutEnd snout = SnoutEnd::Auto;
   std::map<std::string, CurveRole> roles;  // curve name -> role, overriding names and shapes
+  std::map<std::string, SourceLocation> roleSources;  // where each of `roles` was set, for errors
   int threads = 0;                    // curves faired at once: N >= 1, or 0 for one per hardware
                                       // thread; the result does not depend on it
   CurveFitOptions fit;
