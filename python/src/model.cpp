@@ -142,9 +142,10 @@ class PyModel {
     return out;
   }
 
-  std::vector<std::string> write(const std::filesystem::path& dir, std::optional<int> threads) const {
+  std::vector<std::string> write(const std::filesystem::path& dir, std::optional<int> threads, bool force) const {
     WriteOptions options;
     options.threads = threads.value_or(threads_);
+    options.force = force;
     if (options.threads < 0) throw py::value_error(fmt::format("write(): threads must be 0 (every core) or more, found {}", options.threads));
     const py::gil_scoped_release release;
     return writeOutputs(*model_, dir, options);
@@ -217,11 +218,13 @@ void bindModel(py::module_& module) {
           "body_length_mm", [](const PyModel& m) { return m.model().curves.bodyLengthMm; }, "float: snout tip to tail tip, mm")
       .def_property_readonly("recipe", &PyModel::recipe,
                              "dict: recipe key ('tolerances.print_mm') -> the value the model was built with; None when unset")
-      .def("write", &PyModel::write, py::arg("folder"), py::arg("threads") = py::none(),
-           "write(folder, threads=None) -> list of str\n\n"
+      .def("write", &PyModel::write, py::arg("folder"), py::arg("threads") = py::none(), py::arg("force") = false,
+           "write(folder, threads=None, force=False) -> list of str\n\n"
            "Writes every output (grid meshes, print mesh, STEP/IGES solid, curves.json, manifest.json) into folder,\n"
-           "all or nothing: the folder is replaced only when every file was written. Returns the paths written,\n"
-           "relative to folder, manifest.json last. threads: as for build() (None: the build's).\n"
+           "all or nothing: the files move in only when every one was written. folder must be new, empty or an\n"
+           "earlier output (force=True: any folder, whose other files are kept), and never one holding an input.\n"
+           "Returns the paths written, relative to folder, manifest.json last. threads: as for build() (None: the\n"
+           "build's).\n"
            "The GIL is released while writing.")
       .def("__repr__", [](const PyModel& m) {
         const BodyModel& b = m.model();

@@ -379,6 +379,21 @@ class BadInput(unittest.TestCase):
 class Write(unittest.TestCase):
     """Model.write: every output and the manifest listing them, as `bodymodel build` writes."""
 
+    def test_a_folder_of_other_files_needs_force_and_keeps_them(self):
+        m = sample_model()
+        with tempfile.TemporaryDirectory() as tmp:
+            folder = pathlib.Path(tmp) / "notes"
+            folder.mkdir()
+            (folder / "todo.txt").write_text("call the lab")
+            with self.assertRaises(bodymodel.Error) as caught:
+                m.write(folder)
+            self.assertIn("is not empty and is no earlier bodymodel output", str(caught.exception))
+            self.assertEqual(os.listdir(folder), ["todo.txt"])
+            m.write(folder, force=True)
+            self.assertEqual((folder / "todo.txt").read_text(), "call the lab")
+            self.assertTrue((folder / "manifest.json").exists())
+            m.write(folder)  # now an earlier output: no force needed
+
     def test_write_lists_the_files_in_the_manifest(self):
         m = bodymodel.build(RECIPE, formats=["obj", "stl", "step"])
         with tempfile.TemporaryDirectory() as tmp:
