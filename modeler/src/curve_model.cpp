@@ -241,7 +241,8 @@ std::vector<double> xByAngle(const FairedCurve& s, int bins) {
 // Every curve named in [roles] must be one of the session's; a misspelt name would silently
 // leave a role to the shape.
 void requireRoleNamesExist(const std::vector<ClassifiedCurve>& curves, const CurveModelOptions& o) {
-  for (const auto& [name, role] : o.roles) {
+  for (const auto& entry : o.roles) {
+    const std::string& name = entry.first;
     if (std::any_of(curves.begin(), curves.end(), [&](const ClassifiedCurve& c) { return c.curve.name == name; })) continue;
     std::vector<std::string> names;
     for (const auto& c : curves) names.push_back("'" + c.curve.name + "'");
