@@ -43,6 +43,15 @@ std::string readWholeStream(std::istream& in, const std::string& sourceName) {
 void requireNoNulBytes(std::string_view text, const std::string& sourceName) {
   const void* nul = std::memchr(text.data(), '\0', text.size());
   if (nul == nullptr) return;
+  // UTF-16 (what some Windows editors save as "Unicode"): a byte-order mark, or every other
+  // byte zero in text that is otherwise plain ASCII.
+  const bool bom = text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF'));
+  std::size_t zeros = 0, sampled = std::min<std::size_t>(text.size(), 512);
+  for (std::size_t i = 0; i < sampled; ++i) zeros += text[i] == '\0';
+  if (bom || (sampled >= 8 && zeros * 2 >= sampled - 1))
+    throwInputError(SourceLocation{sourceName, 1, 0},
+                    "the file is UTF-16 text; expected UTF-8 or ASCII text: save it again as UTF-8 (\"UTF-8\" or \"ANSI\", "
+                    "not \"Unicode\", in the editor's encoding choice)");
   const auto offset = static_cast<std::size_t>(static_cast<const char*>(nul) - text.data());
   const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + offset, '\n'));
   throwInputError(SourceLocation{sourceName, line, 0},

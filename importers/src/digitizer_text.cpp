@@ -107,6 +107,22 @@ class TextSessionBuilder {
   std::size_t pendingLine_ = 0;  // line of the pending label; 0 when none
 };
 
+// A first word that is a number but for a letter O typed for a zero (or l for a one), as in
+// "1O.25 3.5 -2": a point line, not a label, and a label would end the curve silently.
+void requireNotATypedNumber(std::string_view token, bool decimalComma, const SourceLocation& where) {
+  std::string fixed(token);
+  bool replaced = false;
+  for (char& c : fixed) {
+    if (c == 'O' || c == 'o') c = '0', replaced = true;
+    if (c == 'l' || c == 'I') c = '1', replaced = true;
+  }
+  double value = 0.0;
+  const bool hasDigit = token.find_first_of("0123456789") != std::string_view::npos;  // "O" alone is a name
+  if (replaced && hasDigit && detail::parseNumber(fixed, value, decimalComma))
+    throwInputError(where, "expected a number, found " + detail::quoted(token) +
+                               " (a letter O or l typed for a digit?); point lines hold 3 numbers (x y z) or 6 (x y z i j k)");
+}
+
 }  // namespace
 
 DigitizedSession readMicroScribeText(std::istream& in, const std::string& sourceName,
@@ -145,6 +161,7 @@ DigitizedSession readMicroScribeText(std::istream& in, const std::string& source
     }
     double values[6];
     if (!detail::parseNumber(token, values[0], sep.semicolon)) {
+      requireNotATypedNumber(token, sep.semicolon, where);
       // A non-numeric first word: the line names the next curve.
       const std::string_view text = detail::trim(body);
       detail::requireTextLabel(text, where);

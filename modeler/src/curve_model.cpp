@@ -238,6 +238,23 @@ std::vector<double> xByAngle(const FairedCurve& s, int bins) {
 
 }  // namespace
 
+// Two curves of one name and the same points are one curve pasted twice (hand editing); the
+// sweep would see two sections at one station. Same-named curves with other points are fine
+// (a lab may label every section just "section").
+void requireNoPastedCopies(const std::vector<ClassifiedCurve>& curves) {
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    for (std::size_t j = i + 1; j < curves.size(); ++j) {
+      const DigitizedCurve& a = curves[i].curve;
+      const DigitizedCurve& b = curves[j].curve;
+      if (a.name != b.name || a.points.size() != b.points.size()) continue;
+      bool same = true;
+      for (std::size_t k = 0; k < a.points.size() && same; ++k) same = (a.points[k].position - b.points[k].position).norm() < 1e-9;
+      if (same)
+        throwInputError(b.source, fmt::format("curve '{}' repeats the curve at {} point for point; delete one of the two copies",
+                                              b.name, a.source.str()));
+    }
+}
+
 // Every curve named in [roles] must be one of the session's; a misspelt name would silently
 // leave a role to the shape.
 void requireRoleNamesExist(const std::vector<ClassifiedCurve>& curves, const CurveModelOptions& o) {
@@ -278,6 +295,7 @@ ClassifiedCurves classifyCurves(const DigitizedSession& session, const CurveMode
     out.curves.push_back(classifyCurve(original, o, unnamed, warnings));
   }
   if (out.curves.empty()) throwInputError(out.firstSource, "the session holds no points; expected two rails and the sections");
+  requireNoPastedCopies(out.curves);
   requireRoleNamesExist(out.curves, o);
   warnAboutRolesByShape(out.curves, warnings);
   return out;

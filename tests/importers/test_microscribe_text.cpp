@@ -149,6 +149,29 @@ TEST(MicroScribeTextErrors, NonNumberInPointLine) {
   EXPECT_INPUT_ERROR(textError("1 2 3.0.0\n"), "bad.txt:1", "expected a number");
 }
 
+// Hand-editing mistakes: a letter O typed for a zero would make the line a label and end the
+// curve there; a file saved as UTF-16 is not "binary data".
+TEST(MicroScribeTextErrors, ALetterOForAZeroIsABadNumberNotALabel) {
+  EXPECT_INPUT_ERROR(textError("dorsal\n1 2 3\n1O.5 2 3\n4 5 6\n"), "bad.txt:3",
+                     "expected a number, found '1O.5' (a letter O or l typed for a digit?)");
+  EXPECT_INPUT_ERROR(textError("1 2 3\n2l.5,4,5\n"), "bad.txt:2", "found '2l.5'");
+  // Names that merely hold an O or an l stay names.
+  std::istringstream names("Outline\n1 2 3\nO\n4 5 6\nsection 10\n7 8 9\n");
+  const DigitizedSession s = readMicroScribeText(names, "ok.txt");
+  ASSERT_EQ(s.curves.size(), 3u);
+  EXPECT_EQ(s.curves[1].name, "O");
+  EXPECT_EQ(s.curves[2].name, "section 10");
+}
+
+TEST(MicroScribeTextErrors, Utf16SaysSaveAsUtf8) {
+  std::string utf16 = "\xFF\xFE";
+  for (char c : std::string("dorsal\n1 2 3\n")) utf16 += c, utf16 += '\0';
+  EXPECT_INPUT_ERROR(textError(utf16), "bad.txt:1", "the file is UTF-16 text; expected UTF-8 or ASCII text: save it again as UTF-8");
+  std::string noMark;
+  for (char c : std::string("1 2 3\n4 5 6\n")) noMark += c, noMark += '\0';
+  EXPECT_INPUT_ERROR(textError(noMark), "bad.txt:1", "UTF-16");
+}
+
 TEST(MicroScribeTextErrors, NanAndInfinity) {
   EXPECT_INPUT_ERROR(textError("1 2 3\n1 nan 3\n"), "bad.txt:2", "NaN");
   EXPECT_INPUT_ERROR(textError("1 2 -inf\n"), "bad.txt:1", "infinite");

@@ -223,3 +223,15 @@ TEST(CurveModel, RolesThatNoNameGaveAreSaidAndUnknownRoleNamesAreErrors) {
   EXPECT_EQ(roleFromName("bottom edge"), CurveRole::VentralRail);
   EXPECT_EQ(roleFromName("section 3"), CurveRole::Section);
 }
+
+TEST(CurveModelBadInput, ASectionPastedTwiceNamesBothCopies) {
+  DigitizedSession s = makeSpindleSession();
+  DigitizedCurve copy = s.curves[4];
+  for (auto& p : copy.points) p.source.line += 1000;
+  copy.source.line += 1000;
+  s.curves.insert(s.curves.begin() + 5, copy);
+  const std::string e = errorOf(s);
+  EXPECT_NE(e.find("synthetic.txt:" + std::to_string(copy.source.line) + ": curve '" + copy.name + "' repeats the curve at synthetic.txt:" +
+                   std::to_string(s.curves[4].source.line) + " point for point"),
+            std::string::npos) << e;
+}
