@@ -77,6 +77,26 @@ ClassifiedCurve classifyCurve(const DigitizedCurve& original, const CurveModelOp
 
 // ---- step 2: pick the rails ----------------------------------------------------------------
 
+// An open curve followed, in the same file, by an unlabelled one that goes on where it stopped
+// (within three of its point spacings): a blank line typed inside one curve. Said at that line
+// rather than as "a third rail".
+void requireNoSplitCurve(const std::vector<ClassifiedCurve>& work, const std::vector<std::size_t>& rails) {
+  for (std::size_t k = 0; k + 1 < rails.size(); ++k) {
+    const DigitizedCurve& a = work[rails[k]].curve;
+    const DigitizedCurve& b = work[rails[k + 1]].curve;
+    const SourceLocation& next = b.points.front().source;
+    const bool unlabelled = b.source.file == next.file && b.source.line == next.line;
+    if (!unlabelled || next.file != a.points.back().source.file || a.points.size() < 2) continue;
+    const double spacing = polylineLength(a.points, false) / static_cast<double>(a.points.size() - 1);
+    const double gap = (b.points.front().position - a.points.back().position).norm();
+    if (gap > 3.0 * spacing) continue;
+    throwInputError({next.file, next.line > 1 ? next.line - 1 : next.line, 0},
+                    fmt::format("a blank line splits '{}' in two: the points go on at line {}, {:.2f} mm from where they "
+                                "stopped; remove the blank line (a blank line ends a curve), or name the next curve",
+                                a.name, next.line, gap));
+  }
+}
+
 void checkRailAndSectionCounts(const std::vector<ClassifiedCurve>& work, const RailChoice& choice,
                                const std::vector<std::size_t>& rails, const SourceLocation& firstSource) {
   const auto& sections = choice.sections;
@@ -87,6 +107,7 @@ void checkRailAndSectionCounts(const std::vector<ClassifiedCurve>& work, const R
     throwInputError(work[rails[0]].curve.source, fmt::format("only one rail ('{}'); expected two open rails (dorsal and ventral edges)",
                                                              work[rails[0]].curve.name));
   if (rails.size() > 2) {
+    requireNoSplitCurve(work, rails);
     const auto& c = work[rails[2]].curve;
     throwInputError(c.source, fmt::format("a third rail '{}'; expected exactly two open curves, the dorsal and ventral rails "
                                           "(the others are '{}' at {} and '{}' at {})",

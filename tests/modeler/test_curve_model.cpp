@@ -235,3 +235,21 @@ TEST(CurveModelBadInput, ASectionPastedTwiceNamesBothCopies) {
                    std::to_string(s.curves[4].source.line) + " point for point"),
             std::string::npos) << e;
 }
+
+// A blank line typed inside a rail: said at that line, not as "a third rail".
+TEST(CurveModelBadInput, ABlankLineThatSplitsARailIsNamedAtItsLine) {
+  DigitizedSession s = makeSpindleSession();
+  std::size_t rail = 0;
+  while (s.curves[rail].role != CurveRole::DorsalRail && rail + 1 < s.curves.size()) ++rail;
+  DigitizedCurve& whole = s.curves[rail];
+  const std::size_t half = whole.points.size() / 2;
+  DigitizedCurve tail;
+  tail.points.assign(whole.points.begin() + static_cast<std::ptrdiff_t>(half), whole.points.end());
+  tail.source = tail.points.front().source;  // unlabelled: it starts with its first point
+  whole.points.resize(half);
+  const std::string name = whole.name;  // `whole` does not survive the insert
+  s.curves.insert(s.curves.begin() + static_cast<std::ptrdiff_t>(rail) + 1, tail);
+  const std::string e = errorOf(s);
+  EXPECT_NE(e.find("synthetic.txt:" + std::to_string(tail.source.line - 1) + ": a blank line splits '" + name + "' in two"),
+            std::string::npos) << e;
+}
