@@ -2,7 +2,11 @@
 // What tests of output folders share: a fresh scratch path, and an output's manifest entry.
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -21,6 +25,23 @@ inline const nlohmann::json* manifestOutput(const nlohmann::json& manifest, cons
   for (const auto& o : manifest["outputs"])
     if (o["path"] == path) return &o;
   return nullptr;
+}
+
+// Expects every file of folder `a` but manifest.json (which carries timings) to have the same
+// bytes in folder `b`; returns how many files were compared.
+inline std::size_t expectSameFilesButManifest(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const auto bytes = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::size_t compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(a)) {
+    const std::string name = entry.path().filename().string();
+    if (name == "manifest.json") continue;
+    EXPECT_EQ(bytes(entry.path()), bytes(b / name)) << name;
+    ++compared;
+  }
+  return compared;
 }
 
 }  // namespace bodymodel::test

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 
 #include <set>
 #include <string>
@@ -56,9 +57,11 @@ void removeLeftovers(const fs::path& destination) {
     const std::string other = entry.path().filename().string();
     for (const std::string tag : {"." + name + ".partial-", "." + name + ".old-"}) {
       if (other.rfind(tag, 0) != 0 || other.size() == tag.size()) continue;
-      const std::string pid = other.substr(tag.size());
-      if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
-      const auto owner = static_cast<pid_t>(std::stol(pid));
+      const std::string digits = other.substr(tag.size());
+      long pid = 0;  // a name that is no process id (too long, not digits) is not a staging folder of ours
+      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), pid);
+      if (ec != std::errc() || end != digits.data() + digits.size() || pid <= 0) continue;
+      const auto owner = static_cast<pid_t>(pid);
       if (owner == ::getpid() || (::kill(owner, 0) == 0 || errno == EPERM)) continue;  // still running
       std::error_code ignored;
       fs::remove_all(entry.path(), ignored);

@@ -37,7 +37,9 @@ std::optional<std::vector<std::string>> earlierSimulation(const std::filesystem:
   std::ifstream in(folder / "truth.json", std::ios::binary);
   if (!in) return std::nullopt;
   const auto truth = nlohmann::json::parse(in, nullptr, false);
-  if (truth.is_discarded() || !truth.is_object() || truth.value("format", "") != "bodymodel simulation truth") return std::nullopt;
+  const bool simulation = truth.is_object() && truth.contains("format") && truth["format"].is_string() &&
+                          truth["format"].get<std::string>() == "bodymodel simulation truth";
+  if (!simulation) return std::nullopt;
   const TruthFiles files;
   return std::vector<std::string>{"session.txt", "recipe.toml", "truth.json", files.mesh, PhotoTruth{}.file};
 }

@@ -126,13 +126,7 @@ TEST(BuildCommand, SameInputsGiveByteIdenticalGeometryFiles) {
   const fs::path a = scratch("det_a"), b = scratch("det_b");
   ASSERT_EQ(run("build " + kRecipe + " -o " + a.string() + " --quiet").status, 0);
   ASSERT_EQ(run("build " + kRecipe + " -o " + b.string() + " --quiet").status, 0);
-  std::size_t compared = 0;
-  for (const auto& entry : fs::directory_iterator(a)) {
-    const std::string name = entry.path().filename().string();
-    if (name == "manifest.json") continue;  // carries timings
-    EXPECT_EQ(bytes(entry.path()), bytes(b / name)) << name;
-    ++compared;
-  }
+  const std::size_t compared = bodymodel::test::expectSameFilesButManifest(a, b);
   EXPECT_GE(compared, 17u);
   fs::remove_all(a);
   fs::remove_all(b);

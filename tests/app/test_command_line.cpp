@@ -3,6 +3,7 @@
 // warnings (on stderr).
 #include <gtest/gtest.h>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "app/program_run.hpp"
@@ -61,5 +62,16 @@ TEST(CommandLine, QuietPrintsNoSummaryButKeepsTheWarningsOnStderr) {
   const ProgramRun stderrOnly = program("build " + kRecipe + " -o " + out.string() + " --quiet", "2>&1 1>/dev/null");
   EXPECT_EQ(stderrOnly.status, 0);
   EXPECT_NE(stderrOnly.out.find("warning: reference photos are not used yet"), std::string::npos) << stderrOnly.out;
+  fs::remove_all(out);
+}
+
+// A truth.json whose format is no string is simply not an earlier simulation.
+TEST(CommandLine, AForeignTruthJsonIsAForeignFolderNotAnError) {
+  const fs::path out = bodymodel::test::scratchPath("cli", "truth");
+  fs::create_directories(out);
+  std::ofstream(out / "truth.json") << "{\"format\": 3}";
+  const ProgramRun r = program("simulate -o " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("is not empty and is no earlier bodymodel output"), std::string::npos) << r.out;
   fs::remove_all(out);
 }

@@ -160,3 +160,13 @@ TEST_F(OutputFolderTest, StagingFoldersOfKilledRunsAreRemoved) {
   EXPECT_TRUE(fs::exists(alive));
   EXPECT_TRUE(fs::exists(otherFolder)) << "another destination's staging folder is not ours to remove";
 }
+
+// Names that only look like a staging folder are left alone, whatever follows the tag.
+TEST_F(OutputFolderTest, StrayNamesBesideTheFolderAreNeitherErrorsNorRemoved) {
+  const fs::path longNumber = root_ / ".out.partial-99999999999999999999999";
+  const fs::path word = root_ / ".out.partial-abc";
+  for (const fs::path& p : {longNumber, word}) put(p / "x", "kept");
+  EXPECT_NO_THROW({ OutputFolder folder(root_ / "out"); });
+  EXPECT_TRUE(fs::exists(longNumber));
+  EXPECT_TRUE(fs::exists(word));
+}

@@ -108,15 +108,7 @@ TEST(Outputs, SameModelGivesTheSameBytesWhateverTheThreads) {
   two.threads = 2;
   writeOutputs(sample(), a, one);
   writeOutputs(sample(), b, two);
-  std::size_t compared = 0;
-  for (const auto& entry : fs::directory_iterator(a)) {
-    const std::string name = entry.path().filename().string();
-    if (name == "manifest.json") continue;  // carries timings
-    std::ifstream fa(entry.path(), std::ios::binary), fb(b / name, std::ios::binary);
-    const std::string sa((std::istreambuf_iterator<char>(fa)), {}), sb((std::istreambuf_iterator<char>(fb)), {});
-    EXPECT_EQ(sa, sb) << name;
-    ++compared;
-  }
+  const std::size_t compared = bodymodel::test::expectSameFilesButManifest(a, b);
   EXPECT_GE(compared, 17u);
   fs::remove_all(a);
   fs::remove_all(b);
