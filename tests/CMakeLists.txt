@@ -34,7 +34,7 @@ bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::pip
 bodymodel_add_suite(test_pipeline pipeline bodymodel::pipeline)
 bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs)
 # Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).
-bodymodel_add_suite(test_realdata realdata bodymodel::importers)
+bodymodel_add_suite(test_realdata realdata bodymodel::importers bodymodel::pipeline bodymodel::exporters bodymodel::simulate CGAL::CGAL)
 bodymodel_add_suite(test_app app bodymodel::pipeline bodymodel::importers bodymodel::exporters bodymodel::simulate nlohmann_json::nlohmann_json)
 
 # The installed package from a project outside this tree (tests/install/run_consumer.cmake):
@@ -56,3 +56,8 @@ if(NOT BODYMODEL_BUILD_FUZZERS)
 endif()
 
 add_subdirectory(fuzz)
+
+# The full property set: 50 simulated operators per body (the default suite runs 10 per body).
+# Not in the default run (`ctest -LE "fuzz|property"`); run it with `ctest -L property`.
+add_test(NAME operator_sessions_50 COMMAND test_realdata --gtest_filter=*OperatorSessions*)
+set_tests_properties(operator_sessions_50 PROPERTIES ENVIRONMENT BODYMODEL_PROPERTY_SESSIONS=50 LABELS property TIMEOUT 3600)

@@ -157,9 +157,18 @@ FitPoints withAnchors(const FairedCurve& f, const std::vector<std::pair<Point3, 
   std::vector<double> params;
   for (const Point3& p : in.points) params.push_back(periodicParameterOf(*f.curve, p));
   for (const auto& [point, parameter] : anchors) {
+    // The interval (cyclic: the last one closes the loop) whose forward arc holds the anchor.
+    // Compared as forward arcs, because the parameters of a loop that was not started at the
+    // curve's own parameter 0 wrap around inside the list; a step back (noise between two close
+    // points) is no interval.
     std::size_t at = params.size();
-    for (std::size_t i = 1; i < params.size(); ++i)
-      if (params[i - 1] <= parameter && parameter < params[i]) at = i;
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const double arc = wrapPeriodic(params[(i + 1) % params.size()] - params[i]);
+      if (arc < 0.5 && wrapPeriodic(parameter - params[i]) < arc) {
+        at = i + 1;
+        break;
+      }
+    }
     const auto offset = static_cast<std::ptrdiff_t>(at);
     params.insert(params.begin() + offset, parameter);
     in.points.insert(in.points.begin() + offset, point);

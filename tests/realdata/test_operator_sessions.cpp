@@ -1,0 +1,154 @@
+// Property tests: many operators digitize the same body (simulate/operator_session.hpp), and
+// every session must build a valid print mesh within the fidelity floor of its body, or fail
+// with an input error that names a file and line. Bodies: the simulated species (always), the
+// real archerfish and bodies made from X-ray outlines of real fish (when ../shared/realdata is
+// there; skipped otherwise).
+//
+// BODYMODEL_PROPERTY_SESSIONS sets the sessions per body (default 10; the CTest label
+// `property` runs 50). BODYMODEL_PROPERTY_KEEP=1 keeps the session folders (their paths are
+// printed) to look at a failure with `bodymodel check`.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unistd.h>
+
+#include "bodymodel/exporters/session_writer.hpp"
+#include "bodymodel/importers/mesh_reader.hpp"
+#include "bodymodel/pipeline.hpp"
+#include "bodymodel/simulate/operator_session.hpp"
+#include "bodymodel/simulate/parametric_body.hpp"
+#include "bodymodel/simulate/truth_bodies.hpp"
+#include "realdata/fidelity.hpp"
+
+using namespace bodymodel;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kRealData = fs::path(BODYMODEL_SHARED_DIR) / "realdata";
+
+struct TruthBody {
+  std::string name;
+  Mesh mesh;            // body frame, mm
+  double rmsFloorMm;    // fidelity floors of the print mesh against the truth
+  double hausdorffFloorMm;
+  OperatorStyle style = {};
+};
+
+int sessionsPerBody() {
+  const char* text = std::getenv("BODYMODEL_PROPERTY_SESSIONS");
+  const int n = text ? std::atoi(text) : 0;
+  return n > 0 ? n : 10;
+}
+
+// The archerfish file has the body along +z (head at -z), dorsal +y and the width along x.
+Mesh archerfishBodyFrame(Mesh mesh) {
+  Point3 lo = mesh.vertices[0], hi = lo;
+  for (const auto& v : mesh.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  for (auto& v : mesh.vertices) v = Point3(v.z() - lo.z(), v.x() - 0.5 * (lo.x() + hi.x()), v.y() - 0.5 * (lo.y() + hi.y()));
+  return mesh;
+}
+
+std::optional<TruthBody> truthBody(const std::string& name) {
+  if (name == "albifrons") return TruthBody{name, ParametricBody(albifronsParameters()).mesh(400, 128), 0.2, 1.0};
+  if (name == "eel") return TruthBody{name, ParametricBody(eelParameters()).mesh(500, 128), 0.2, 1.0};
+  if (name == "stout") return TruthBody{name, ParametricBody(stoutParameters()).mesh(300, 128), 0.2, 1.0};
+  if (name == "archerfish") {
+    const fs::path file = kRealData / "archerfish_finless.stl";
+    if (!fs::exists(file)) return std::nullopt;
+    return TruthBody{name, archerfishBodyFrame(readMesh(file)), 0.3, 1.5};
+  }
+  const fs::path file = kRealData / "krm_fish_outlines.toml";
+  if (!fs::exists(file)) return std::nullopt;
+  for (const auto& outline : readKrmOutlines(file))
+    if (outline.name == name) {
+      // Sections spread over the whole body, the last one at the caudal peduncle: behind the
+      // last section the sweep can only carry that section's shape, scaled with the rails, to
+      // the tail, and these tails are wide and flat (the outlines end at the caudal fin).
+      OperatorStyle style;
+      style.firstStationMax = 0.05;
+      style.lastStationMin = 0.93;
+      style.lastStationMax = 0.98;
+      return TruthBody{name, outlineBodyMesh(outline), 0.001 * outline.lengthMm, 0.005 * outline.lengthMm, style};
+    }
+  return std::nullopt;
+}
+
+// A session written as its operator's files: session.txt (MicroScribe text) and recipe.toml.
+fs::path writeSession(const OperatorSession& s, const fs::path& dir) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  writeMicroScribeText(s.session, dir / "session.txt", {s.units == "in" ? 4 : 3, true, false});
+  std::ofstream(dir / "recipe.toml") << "[input]\nfiles = [\"session.txt\"]\nunits = \"" << s.units << "\"\n";
+  return dir / "recipe.toml";
+}
+
+Mesh toModelFrame(Mesh truth, const OperatorSession& s, const BodyModel& model) {
+  const Eigen::Isometry3d map = model.curves.digitizerToBody * s.bodyToDigitizer;
+  for (auto& v : truth.vertices) v = map * v;
+  return truth;
+}
+
+class OperatorSessions : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OperatorSessions, EveryOperatorBuildsWithinTheFloorOrGetsAnInputError) {
+  const auto body = truthBody(GetParam());
+  if (!body) GTEST_SKIP() << kRealData << " is absent";
+  const int sessions = sessionsPerBody();
+  const fs::path root = fs::temp_directory_path() / ("bodymodel-operators-" + body->name + "-" + std::to_string(::getpid()));
+  int built = 0, inputErrors = 0;
+  double worstRms = 0.0, worstHausdorff = 0.0, length = 0.0;
+  std::string worstRmsSession, worstHausdorffSession;
+  for (int seed = 1; seed <= sessions; ++seed) {
+    const OperatorSession s = digitizeLikeAnOperator(body->mesh, static_cast<std::uint64_t>(seed), body->style);
+    const fs::path recipe = writeSession(s, root / std::to_string(seed));
+    length = s.bodyLengthMm;
+    try {
+      BuildOptions options;
+      options.threads = 1;
+      const BodyModel model = build(recipeFromInputs({recipe}), options);
+      ASSERT_TRUE(model.print.validation.closed && model.print.validation.orientedOutward && !model.print.validation.selfIntersecting)
+          << s.summary;
+      const test_support::Fidelity f = test_support::fidelity(toModelFrame(body->mesh, s, model), model.print.mesh.mesh);
+      EXPECT_LE(f.rmsMm, body->rmsFloorMm) << body->name << " " << s.summary;
+      EXPECT_LE(f.hausdorffMm, body->hausdorffFloorMm) << body->name << " " << s.summary << "; worst at x = " << f.worstAt.x()
+                                                        << " mm, y = " << f.worstAt.y() << ", z = " << f.worstAt.z();
+      if (f.rmsMm > worstRms) worstRms = f.rmsMm, worstRmsSession = s.summary;
+      if (f.hausdorffMm > worstHausdorff) worstHausdorff = f.hausdorffMm, worstHausdorffSession = s.summary;
+      ++built;
+    } catch (const Error& e) {
+      // An input the user can fix is acceptable, when it says where; anything else is a failure.
+      const bool located = !e.where().file.empty() && e.where().line > 0;
+      EXPECT_TRUE((e.kind() == ErrorKind::Input || e.kind() == ErrorKind::Geometry) && located)
+          << body->name << " " << s.summary << ": " << toString(e.kind()) << " error: " << e.what();
+      ++inputErrors;
+      std::printf("%s %s: %s\n", body->name.c_str(), s.summary.c_str(), e.what());
+    }
+  }
+  if (std::getenv("BODYMODEL_PROPERTY_KEEP")) std::printf("sessions kept in %s\n", root.c_str());
+  else fs::remove_all(root);
+  std::printf("%s (%.1f mm): %d sessions, %d built, %d input errors; worst RMS %.3f mm (%s), worst Hausdorff %.3f mm (%s)\n",
+              body->name.c_str(), length, sessions, built, inputErrors, worstRms,
+              worstRmsSession.c_str(), worstHausdorff, worstHausdorffSession.c_str());
+  RecordProperty("built", built);
+  RecordProperty("worst_rms_um", static_cast<int>(worstRms * 1000));
+  RecordProperty("worst_hausdorff_um", static_cast<int>(worstHausdorff * 1000));
+}
+
+INSTANTIATE_TEST_SUITE_P(Bodies, OperatorSessions,
+                         ::testing::Values("albifrons", "eel", "stout", "archerfish", "Sardine", "Cod", "StripedBass_205",
+                                           "AtlanticMackerel_26.94cm", "SkipjackTuna_41.18cm", "LargemouthBass_620"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+}  // namespace
