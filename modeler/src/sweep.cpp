@@ -143,9 +143,13 @@ RailPair::RailPair(const CurveSet& set)
   mV_ = monotoneSlopesWithEnds(v_, aV_);
   // Faired separately from noisy points, the rails end a little apart; pull their ends
   // together over the first and last few mm, so that the poles are single points and the
-  // rings shrink to them without folding.
-  const Point3 snout = 0.5 * (rawDorsal(0.0) + rawVentral(0.0));
-  const Point3 tail = 0.5 * (rawDorsal(1.0) + rawVentral(1.0));
+  // rings shrink to them without folding. The poles are the snout and tail tips of the body
+  // frame (the midpoints of the digitized rail ends: the origin and x = body length), so that
+  // the surface and its meshes span exactly the body length. (A curve set made without a frame
+  // has no length: its poles are the midpoints of the faired ends.)
+  const bool framed = set.bodyLengthMm > 0.0;
+  const Point3 snout = framed ? Point3::Zero() : Point3(0.5 * (rawDorsal(0.0) + rawVentral(0.0)));
+  const Point3 tail = framed ? Point3(set.bodyLengthMm, 0.0, 0.0) : Point3(0.5 * (rawDorsal(1.0) + rawVentral(1.0)));
   dorsalEnds_ = {rawDorsal(0.0) - snout, rawDorsal(1.0) - tail};
   ventralEnds_ = {rawVentral(0.0) - snout, rawVentral(1.0) - tail};
   closeLength_ = std::min(0.45, kPoleBlendMm / meanLength());
@@ -178,7 +182,19 @@ Frame frameAt(const RailPair& rails, double v) {
   const double v0 = std::max(0.0, v - dv), v1 = std::min(1.0, v + dv);
   Point3 tangent = 0.5 * (rails.dorsal(v1) + rails.ventral(v1)) - 0.5 * (rails.dorsal(v0) + rails.ventral(v0));
   tangent -= tangent.dot(f.ez) * f.ez;
-  f.ex = tangent.norm() > 1e-12 ? Point3(tangent.normalized()) : Point3::UnitX();
+  // At a blunt end the rails run almost straight at each other: the midline's tangent is then
+  // nearly along e_z, and what is left of it can point anywhere (even back toward the snout,
+  // which mirrors the ring). Where it leaves the body axis (+x of the body frame) by more than
+  // 45°, e_x blends into the axis, reaching it at 90°.
+  Point3 axis = Point3::UnitX() - f.ez.x() * f.ez;
+  axis = axis.norm() > 1e-12 ? Point3(axis.normalized()) : Point3::UnitX();
+  f.ex = tangent.norm() > 1e-12 ? Point3(tangent.normalized()) : axis;
+  const double limit = std::cos(M_PI / 4), c = f.ex.dot(axis);
+  if (c < limit) {
+    const double t = std::max(0.0, c) / limit, s = t * t * (3.0 - 2.0 * t);
+    const Point3 blended = s * f.ex + (1.0 - s) * axis;
+    f.ex = blended.norm() > 1e-12 ? Point3(blended.normalized()) : axis;
+  }
   f.ey = f.ez.cross(f.ex);
   return f;
 }
@@ -253,6 +269,12 @@ SweptGrid buildSweptGrid(const RailPair& rails, const CompatibleSections& sectio
   const Eigen::Index rCount = static_cast<Eigen::Index>(g.rows.size());
   for (auto& x : g.xyz) x.resize(rCount, n);
   const double firstStation = stations.front(), lastStation = stations.back();
+  // Beyond the end sections a section's own lean along the body (its tilt and wobble, the
+  // local x) is faded out with the distance to the pole. Carried at full size into a blunt
+  // end, where the rings crowd together in x, it would push rings past each other and past
+  // the pole (a fold at the tail tip; meshes reaching beyond the body length).
+  const Point3 firstCentre = frameAt(rails, firstStation).centre, lastCentre = frameAt(rails, lastStation).centre;
+  const double firstReach = (firstCentre - g.snout).norm(), lastReach = (lastCentre - g.tail).norm();
   for (Eigen::Index r = 0; r < rCount; ++r) {
     const double v = g.rows[static_cast<std::size_t>(r)];
     if (r == 0 || r == rCount - 1) {
@@ -271,12 +293,22 @@ SweptGrid buildSweptGrid(const RailPair& rails, const CompatibleSections& sectio
     double widthScale = 1.0;
     if (o.maintainHeight && v < firstStation) widthScale = f.height / sections.heights.front();
     if (o.maintainHeight && v > lastStation) widthScale = f.height / sections.heights.back();
+    // mm of local x at this row: the section's own scale inside, the end section's faded beyond.
+    double alongScale = o.maintainHeight ? 1.0 : f.height, reach = 0.0, fade = 1.0;
+    if (v < firstStation || v > lastStation) {
+      const bool snoutEnd = v < firstStation;
+      reach = snoutEnd ? firstReach : lastReach;
+      alongScale = o.maintainHeight ? 1.0 : sections.heights[snoutEnd ? 0 : sections.heights.size() - 1];
+      fade = reach > 0.0 ? std::min(1.0, (f.centre - (snoutEnd ? g.snout : g.tail)).norm() / reach) : 0.0;
+    }
     const auto& shapes = sections.shapes;
     for (int j = 0; j < n; ++j) {
       const Point3 q = blend(w, shapes[w.k].local[j], slopes[w.k][j], shapes[w.k + 1].local[j], slopes[w.k + 1][j]);
+      double along = alongScale * q.x();
+      if (reach > 0.0) along = std::clamp(along, -0.5 * reach, 0.5 * reach) * fade;  // never past the pole
       const Point3 p = o.maintainHeight
-                           ? Point3(f.centre + widthScale * (q.x() * f.ex + q.y() * f.ey) + f.height * q.z() * f.ez)
-                           : Point3(f.centre + f.height * (q.x() * f.ex + q.y() * f.ey + q.z() * f.ez));
+                           ? Point3(f.centre + along * f.ex + widthScale * q.y() * f.ey + f.height * q.z() * f.ez)
+                           : Point3(f.centre + along * f.ex + f.height * (q.y() * f.ey + q.z() * f.ez));
       for (int c = 0; c < 3; ++c) g.xyz[c](r, j) = p[c];
     }
   }

@@ -19,7 +19,10 @@ enum Stream : std::uint64_t { kStations = 101, kCuts, kTrace, kNoise, kPose, kUn
 
 // Points along a polyline at steps of `spacing` ±25 % of arc length. Open: from the first to the
 // last point, both included. Closed: once around, stopping one step short of the start.
-std::vector<Point3> trace(const std::vector<Point3>& poly, bool closed, double spacing, SimRandom& random) {
+// `clicks` are arc lengths that always get a point (a person clicks where the loop crosses a
+// rail drawn on the cast); steps closer than a third of the spacing to a click are left out.
+std::vector<Point3> trace(const std::vector<Point3>& poly, bool closed, double spacing, SimRandom& random,
+                          const std::vector<double>& clicks = {}) {
   const std::size_t n = poly.size();
   std::vector<double> arc(1, 0.0);
   const std::size_t segments = closed ? n : n - 1;
@@ -32,7 +35,13 @@ std::vector<Point3> trace(const std::vector<Point3>& poly, bool closed, double s
   std::vector<Point3> out;
   const double total = arc.back();
   const double end = closed ? total - 0.75 * spacing : total - 0.5 * spacing;
-  for (double s = 0.0; s < end; s += spacing * random.uniform(0.75, 1.25)) out.push_back(at(s));
+  std::vector<double> positions;
+  for (double s = 0.0; s < end; s += spacing * random.uniform(0.75, 1.25)) positions.push_back(s);
+  for (double click : clicks) {
+    std::erase_if(positions, [&](double s) { return s > 0.0 && std::abs(s - click) < spacing / 3.0; });
+    positions.insert(std::upper_bound(positions.begin(), positions.end(), click), click);
+  }
+  for (double s : positions) out.push_back(at(s));
   if (!closed) out.push_back(poly.back());
   return out;
 }
@@ -203,8 +212,15 @@ OperatorSession digitizeLikeAnOperator(const Mesh& truth, std::uint64_t seed, co
     std::rotate(section.begin(), section.begin() + static_cast<std::ptrdiff_t>(start), section.end());
     if (style.randomDirections && tracer.coin()) std::reverse(section.begin() + 1, section.end());
     double perimeter = 0.0;
-    for (std::size_t i = 0; i < section.size(); ++i) perimeter += (section[(i + 1) % section.size()] - section[i]).norm();
-    curves.emplace_back("section " + std::to_string(k + 1), trace(section, true, std::min(spacing(), perimeter / 10.0), tracer));
+    std::vector<double> clicks;  // where the loop crosses the rails' plane y = 0
+    for (std::size_t i = 0; i < section.size(); ++i) {
+      const Point3& a = section[i];
+      const Point3& b = section[(i + 1) % section.size()];
+      if (style.clickRailCrossings && i + 1 < section.size() && (a.y() < 0.0) != (b.y() < 0.0))
+        clicks.push_back(perimeter + (b - a).norm() * a.y() / (a.y() - b.y()));
+      perimeter += (b - a).norm();
+    }
+    curves.emplace_back("section " + std::to_string(k + 1), trace(section, true, std::min(spacing(), perimeter / 10.0), tracer, clicks));
   }
 
   // Units and pose; every coordinate gets its own noise in the digitizer's frame.

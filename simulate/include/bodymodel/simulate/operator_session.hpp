@@ -11,8 +11,8 @@
 //  - where each loop starts (anywhere around) and which way it goes, and which way each rail
 //    runs (snout → tail or back);
 //  - the point spacing of each curve (a base spacing in pointSpacingMm, each step ±25 %; at least
-//    10 points per loop), the noise per coordinate, the units of the file (mm or inches) and
-//    the pose of the cast in the digitizer's frame.
+//    10 points per loop, and a point on each rail crossing), the noise per coordinate, the
+//    units of the file (mm or inches) and the pose of the cast in the digitizer's frame.
 // The rails are the body's mid-sagittal outline (the cut y = 0) from the snout tip to the tail
 // tip, both ends included. Curves are named "dorsal rail", "ventral rail", "section K" (K from
 // the snout) and listed rails first, then sections snout → tail.
@@ -42,6 +42,8 @@ struct OperatorStyle {
   double inchesChance = 0.25;          // share of sessions whose file is in inches
   bool randomDirections = true;        // rails and loops traced either way; false: snout → tail, toward +y
   bool randomLoopStarts = true;        // loops start anywhere around; false: at the dorsal edge
+  bool clickRailCrossings = true;      // each loop gets a point where it crosses each rail (the rails
+                                       // are drawn on the cast, and a person clicks on them)
 };
 
 struct OperatorSession {
