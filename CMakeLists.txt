@@ -58,6 +58,7 @@ add_subdirectory(importers)
 add_subdirectory(exporters)
 add_subdirectory(pipeline)
 add_subdirectory(simulate)
+add_subdirectory(tracking)
 add_subdirectory(modeler/app)
 bodymodel_install_package()
 
