@@ -1,5 +1,5 @@
 // Fuzz target of the DOF sequence reader and the dense sequence (spline, filter): any bytes give
-// a sequence or a bodymodel::Error, never a crash.
+// a finite dense sequence or a bodymodel::Error, never a crash.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -15,7 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bodymodel::tracking::DofSequence keys = bodymodel::tracking::readDofSequence(in, "fuzz");
     bodymodel::tracking::SequenceOptions options;
     options.maxFields = 100'000;  // keeps each run fast; the limit itself is an Input error
-    bodymodel::tracking::denseDofSequence(keys, options);
+    const bodymodel::tracking::DofSequence dense = bodymodel::tracking::denseDofSequence(keys, options);
+    if (!dense.dof.allFinite()) __builtin_trap();  // finite keys must give finite fields
   } catch (const bodymodel::Error&) {
     // bad input is expected; anything else escapes and counts as a crash
   }

@@ -31,10 +31,11 @@ set(consumer ${WORK_DIR}/consumer)
 foreach(file
     ${BINDIR}/bodymodel
     ${LIBDIR}/libbodymodel_modeler.a ${LIBDIR}/libbodymodel_importers.a ${LIBDIR}/libbodymodel_exporters.a
-    ${LIBDIR}/libbodymodel_pipeline.a ${LIBDIR}/libbodymodel_simulate.a
+    ${LIBDIR}/libbodymodel_pipeline.a ${LIBDIR}/libbodymodel_simulate.a ${LIBDIR}/libbodymodel_tracking.a
     ${INCLUDEDIR}/bodymodel/version.hpp ${INCLUDEDIR}/bodymodel/sweep.hpp ${INCLUDEDIR}/bodymodel/pipeline.hpp
     ${INCLUDEDIR}/bodymodel/exporters/outputs.hpp
     ${INCLUDEDIR}/bodymodel/importers/digitizer.hpp ${INCLUDEDIR}/bodymodel/exporters/cad_writers.hpp
+    ${INCLUDEDIR}/bodymodel/tracking/dense_sequence.hpp
     ${LIBDIR}/cmake/bodymodel/bodymodelConfig.cmake ${LIBDIR}/cmake/bodymodel/bodymodelConfigVersion.cmake
     ${DOCDIR}/README.md ${DOCDIR}/docs/install.md)
   if(NOT EXISTS ${prefix}/${file})

@@ -75,6 +75,7 @@ TEST(CubicSpline, BadKnotsAreErrors) {
   EXPECT_THROW(CubicSpline({1.0, NAN}, column({1.0, 2.0})), Error);
   EXPECT_THROW(CubicSpline({1.0, 2.0}, column({1.0, NAN})), Error);
   EXPECT_THROW(CubicSpline({1.0, 2.0, 3.0}, column({1.0, 2.0})), Error);
+  EXPECT_THROW(CubicSpline({0.0, 1e-310, 5.0, 6.0}, column({0.0, 1e6, 0.0, 1.0})), Error);  // slopes overflow
 }
 
 }  // namespace

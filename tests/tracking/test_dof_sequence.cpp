@@ -109,6 +109,7 @@ TEST(DofSequence, NanInfAndBadNumbersNameLineAndColumn) {
   expectError(kHeader + "0.5,0,0,0,0,0,0,0,0\n", 2, "field '0.5' is not a whole field number");
   expectError(kHeader + "0,0,0,0,0,0,0,0,0\n8,0,0,0,0,0,0,0\n", 3, "expected 9 values as in the header (line 1), found 8");
   expectError(kHeader + "0,\"0,0,0,0,0,0,0,0\n", 2, "unclosed quote");
+  expectError(kHeader + "0,\"0\"1,0,0,0,0,0,0,0\n", 2, "text after a closing quote");
 }
 
 TEST(DofSequence, FewerThanTwoKeysIsAnError) {

@@ -109,6 +109,9 @@ CubicSpline::CubicSpline(std::vector<double> knots, Eigen::MatrixXd values)
     b.row(last) = (dx[n - 2] * dx[n - 2] * slope.row(last - 2) + (2 * dEnd + dx[n - 2]) * dx[n - 3] * slope.row(last - 1)) / dEnd;
     slopes_ = solveTridiagonal(std::move(sub), std::move(diag), std::move(super), std::move(b));
   }
+  // Knots a hair apart under different values (times 1e-300 s apart) overflow the slopes.
+  if (!slopes_.allFinite())
+    throwInputError(SourceLocation{}, "the cubic spline overflows: knots too close together for the change of their values");
 }
 
 Eigen::RowVectorXd CubicSpline::operator()(double x) const {

@@ -302,7 +302,7 @@ DofSequence readDofSequence(std::istream& in, const std::string& sourceName, dou
   const char delimiter = detectDelimiter(line);
   const bool decimalComma = delimiter == ';';
   std::vector<std::string> header;
-  if (!splitRow(line, delimiter, header)) throwInputError(headerWhere, "unclosed quote in the header");
+  if (!splitRow(line, delimiter, header)) throwInputError(headerWhere, "unclosed quote, or text after a closing quote, in the header");
   const std::array<int, kRoles> column = readHeader(header, headerWhere);
 
   std::vector<double> fields;
@@ -312,7 +312,7 @@ DofSequence readDofSequence(std::istream& in, const std::string& sourceName, dou
   while (lines.next(line)) {
     if (isSkipped(line)) continue;
     const SourceLocation where{sourceName, lines.number(), 0};
-    if (!splitRow(line, delimiter, values)) throwInputError(where, "unclosed quote");
+    if (!splitRow(line, delimiter, values)) throwInputError(where, "unclosed quote, or text after a closing quote");
     if (values.size() != header.size())
       throwInputError(where, "expected " + std::to_string(header.size()) + " values as in the header (line " +
                                  std::to_string(headerLine) + "), found " + std::to_string(values.size()));
