@@ -58,7 +58,8 @@ endif()
 
 add_subdirectory(fuzz)
 
-# The full property set: 50 simulated operators per body (the default suite runs 10 per body).
-# Not in the default run (`ctest -LE "fuzz|property"`); run it with `ctest -L property`.
-add_test(NAME operator_sessions_50 COMMAND test_realdata --gtest_filter=*OperatorSessions*)
+# The full property set: 50 simulated operators per body (the default suite runs 10 per body),
+# the bodies not yet within their floor included. Not in the default run
+# (`ctest -LE "fuzz|property"`); run it with `ctest -L property`.
+add_test(NAME operator_sessions_50 COMMAND test_realdata --gtest_filter=*OperatorSessions* --gtest_also_run_disabled_tests)
 set_tests_properties(operator_sessions_50 PROPERTIES ENVIRONMENT BODYMODEL_PROPERTY_SESSIONS=50 LABELS property TIMEOUT 3600)

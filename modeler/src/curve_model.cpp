@@ -62,7 +62,9 @@ ClassifiedCurve classifyCurve(const DigitizedCurve& original, const CurveModelOp
   removeDuplicatePoints(c, o.duplicateDistanceMm, w.closed, warnings);
   if (c.points.size() < 2)
     throwInputError(c.source, fmt::format("curve '{}' is made only of repeated points; expected a traced curve", c.name));
-  removeStylusSlips(c, o.slipDistanceMm, w.closed, warnings);
+  // A section's slips are looked for once the rails are faired: its points on a rail are then
+  // kept, however sharply they stand out (a keel traced along a rail).
+  if (!w.closed) removeStylusSlips(c, {o.slipDistanceMm, o.digitizerToleranceMm, {}}, false, warnings);
   if (c.role == CurveRole::Unknown) {
     c.role = w.closed ? CurveRole::Section : CurveRole::Rail;
     w.roleByShape = true;
@@ -452,8 +454,26 @@ int windingAroundAxis(const FairedCurve& s) {
   return static_cast<int>(std::lround(total / (2 * M_PI)));
 }
 
-FairedCurve placeSection(const ClassifiedCurve& section, const CurveSet& rails, const RailSampling& sampling,
+// True when p (digitizer frame) lies within the rail-contact distance of either faired rail.
+bool onARail(const Point3& p, const CurveSet& rails, const RailSampling& sampling, const CurveModelOptions& o) {
+  const Point3 q = rails.digitizerToBody * p;
+  for (const RailSamples* rail : {&sampling.dorsal, &sampling.ventral}) {
+    const int start = static_cast<int>(std::lower_bound(rail->sortedX.begin(), rail->sortedX.end(), q.x() - o.railContactMm) - rail->sortedX.begin());
+    for (int k = start; k < static_cast<int>(rail->byX.size()) && rail->sortedX[k] <= q.x() + o.railContactMm; ++k)
+      if ((rail->points[rail->byX[k]] - q).norm() <= o.railContactMm) return true;
+  }
+  return false;
+}
+
+FairedCurve placeSection(const ClassifiedCurve& classified, const CurveSet& rails, const RailSampling& sampling,
                          const CurveModelOptions& o, Warnings& warnings) {
+  ClassifiedCurve section = classified;
+  removeStylusSlips(section.curve, {o.slipDistanceMm, o.digitizerToleranceMm, [&](const Point3& p) { return onARail(p, rails, sampling, o); }},
+                    true, warnings);
+  if (section.curve.points.size() < o.minSectionPoints)
+    throwInputError(section.curve.source, fmt::format("section '{}' has {} points once its stylus slips are removed; expected at least {} "
+                                                      "points around a cross-section", section.curve.name, section.curve.points.size(),
+                                                      o.minSectionPoints));
   FairedCurve s = fairCurve(section, rails.digitizerToBody, o);
   s.dorsal = railContact(s, sampling.dorsal);
   s.ventral = railContact(s, sampling.ventral);

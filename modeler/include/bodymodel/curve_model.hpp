@@ -30,8 +30,8 @@ enum class SnoutEnd {
 struct CurveModelOptions {
   double digitizerToleranceMm = 0.2;  // the digitizer's accuracy; fairing RMS must stay within it
   double duplicateDistanceMm = 0.02;  // consecutive points closer than this are one point
-  double slipDistanceMm = 2.0;        // a point this far off its neighbours' chord (and 1.5 times
-                                      // farther than that chord is long) is a stylus slip
+  double slipDistanceMm = 2.0;        // a point this far off the curve faired through the other points
+                                      // is a stylus slip (a section's points on a rail never are)
   double closedGapFraction = 0.2;     // an unnamed curve is closed when its end gap < this × its length
   double railContactMm = 1.0;         // every section's trace must pass this close to both rails
                                       // (plus half its point spacing there: a sparse trace of a
