@@ -18,19 +18,38 @@
 #include "bodymodel/exporters/validation_json.hpp"
 #include "bodymodel/text_file.hpp"
 #include "bodymodel/version.hpp"
+#include "written_file_check.hpp"
 
 namespace bodymodel {
 namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
-// One file of the output folder: its manifest entry, and how to write it.
+// One file of the output folder: its manifest entry, how to write it, and how to check it.
 struct PlannedOutput {
   std::string path;     // relative to the folder
-  json entry;           // as listed in manifest.json
+  json entry;           // as listed in manifest.json (from the model in memory)
   double work = 0.0;    // about how long it takes, in triangles written (for the order of writing)
   std::function<void(const fs::path& file)> write;
+  // Reads the written file back and throws an Io error naming it when it is not what was meant;
+  // returns the entry's fields as found in the file (counts and validation of a mesh).
+  std::function<json(const fs::path& file)> verify;
 };
+
+// A mesh file's counts and validation, from the file as written.
+json checkedMeshFile(const fs::path& file, const Mesh& mesh, const MeshValidation& inMemory) {
+  const Mesh written = detail::readWrittenMesh(file);
+  detail::expectSameMesh(written, mesh, file);
+  const MeshValidation v = detail::writtenMeshValidation(written, inMemory);
+  return json{{"faces", v.faces}, {"vertices", v.vertices}, {"validation", validationJson(v)}};
+}
+
+// The faces a file of `format` holds: triangles in triangle formats, the mesh's faces otherwise.
+std::size_t facesHeld(const MeshValidation& v, OutputFormat format) {
+  const bool triangles = format == OutputFormat::Stl || format == OutputFormat::StlAscii || format == OutputFormat::ThreeMf ||
+                         format == OutputFormat::Gltf || format == OutputFormat::Glb;
+  return triangles ? v.triangles : v.faces;
+}
 
 // About as long as writing this many triangles: the solid's STEP or IGES (measured on the sample).
 constexpr double kCadWork = 40000;
@@ -52,15 +71,16 @@ void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMe
   for (OutputFormat f : m.recipe.formats) {
     if (!isMeshFormat(f)) continue;
     const std::string path = fileName(stem, f);
-    json entry{{"path", path}, {"kind", "grid-mesh"}, {"format", toString(f)}, {"faces", g.validation.faces},
+    json entry{{"path", path}, {"kind", "grid-mesh"}, {"format", toString(f)}, {"faces", facesHeld(g.validation, f)},
                {"vertices", g.validation.vertices}, {"grid", {g.grid.stations, g.grid.around}},
                {"validation", validationJson(g.validation)}};
     plan.push_back({path, std::move(entry), static_cast<double>(g.validation.triangles),
-                    [&m, &g, f](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f)); }});
-    if (f == OutputFormat::Gltf) {  // the buffer the .gltf refers to, written with it
+                    [&m, &g, f](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f)); },
+                    [&g](const fs::path& file) { return checkedMeshFile(file, g.mesh, g.validation); }});
+    if (f == OutputFormat::Gltf) {  // the buffer the .gltf refers to, written and checked with it
       const std::string buffer = fs::path(path).replace_extension(".bin").string();
       plan.push_back({buffer, json{{"path", buffer}, {"kind", "buffer"}, {"format", "bin"}, {"of", path}}, 0.0,
-                      [](const fs::path&) {}});
+                      [](const fs::path&) {}, [](const fs::path&) { return json::object(); }});
     }
   }
 }
@@ -70,10 +90,11 @@ void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m) {
   for (OutputFormat f : {OutputFormat::Stl, OutputFormat::StlAscii, OutputFormat::ThreeMf}) {
     if (!m.recipe.formats.count(f)) continue;
     const std::string path = fileName("print", f);
-    json entry{{"path", path}, {"kind", "print-mesh"}, {"format", toString(f)}, {"faces", v.faces},
+    json entry{{"path", path}, {"kind", "print-mesh"}, {"format", toString(f)}, {"faces", facesHeld(v, f)},
                {"vertices", v.vertices}, {"validation", validationJson(v)}};
     plan.push_back({path, std::move(entry), static_cast<double>(v.triangles),
-                    [&m, f](const fs::path& file) { writeMesh(m.print.mesh.mesh, file, meshOptions(m, f)); }});
+                    [&m, f](const fs::path& file) { writeMesh(m.print.mesh.mesh, file, meshOptions(m, f)); },
+                    [&m](const fs::path& file) { return checkedMeshFile(file, m.print.mesh.mesh, m.print.validation); }});
   }
 }
 
@@ -82,11 +103,19 @@ void planSolid(std::vector<PlannedOutput>& plan, const BodyModel& m) {
   if (m.recipe.formats.count(OutputFormat::Step))
     plan.push_back({"surface.step",
                     json{{"path", "surface.step"}, {"kind", "surface"}, {"format", "step"}, {"volume_mm3", m.solid.volumeMm3}},
-                    kCadWork, [&m, cad](const fs::path& file) { writeStep(m.solid.solid, file, cad); }});
+                    kCadWork, [&m, cad](const fs::path& file) { writeStep(m.solid.solid, file, cad); },
+                    [](const fs::path& file) {
+                      detail::checkWrittenStep(file);
+                      return json::object();
+                    }});
   if (m.recipe.formats.count(OutputFormat::Iges))
     plan.push_back({"surface.igs",
                     json{{"path", "surface.igs"}, {"kind", "surface"}, {"format", "iges"}, {"volume_mm3", m.solid.volumeMm3}},
-                    kCadWork, [&m, cad](const fs::path& file) { writeIges(m.solid.solid, file, cad); }});
+                    kCadWork, [&m, cad](const fs::path& file) { writeIges(m.solid.solid, file, cad); },
+                    [](const fs::path& file) {
+                      detail::checkWrittenIges(file);
+                      return json::object();
+                    }});
 }
 
 json curveJson(const FairedCurve& c, bool section) {
@@ -124,7 +153,11 @@ std::vector<PlannedOutput> plan(const BodyModel& m) {
   const std::string curves = curvesJson(m);
   p.push_back({"curves.json",
                json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
-               0.0, [curves](const fs::path& file) { writeTextFile(file, curves); }});
+               0.0, [curves](const fs::path& file) { writeTextFile(file, curves); },
+               [curves](const fs::path& file) {
+                 detail::checkWrittenText(file, curves);
+                 return json::object();
+               }});
   return p;
 }
 
@@ -154,19 +187,29 @@ json qualityJson(const BodyModel& m) {
   return q;
 }
 
-// Writes every output into `dir` on up to `threads` threads, the longest first, each thread
-// taking the next file when it is done with one. The files do not depend on the order. When
-// writes fail, the error of the first failing output in plan order is thrown.
-void writeConcurrently(const std::vector<PlannedOutput>& outputs, const fs::path& dir, int threads) {
+// Writes and checks every output in `dir` on up to `threads` threads, the longest first, each
+// thread taking the next file when it is done with one. The files do not depend on the order.
+// When writes fail, the error of the first failing output in plan order is thrown. Returns the
+// manifest entries, completed from the files as written.
+std::vector<json> writeConcurrently(const std::vector<PlannedOutput>& outputs, const fs::path& dir, int threads,
+                                    const std::function<void(const fs::path&)>& afterEachWrite) {
   std::vector<std::size_t> order(outputs.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return outputs[a].work > outputs[b].work; });
   std::vector<std::exception_ptr> failures(outputs.size());
+  std::vector<json> entries(outputs.size());
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
     for (std::size_t k; (k = next++) < order.size();) {
+      const PlannedOutput& o = outputs[order[k]];
       try {
-        outputs[order[k]].write(dir / outputs[order[k]].path);
+        const fs::path file = dir / o.path;
+        o.write(file);
+        if (afterEachWrite) afterEachWrite(file);
+        json entry = o.entry;
+        const json found = o.verify(file);
+        for (const auto& [key, value] : found.items()) entry[key] = value;
+        entries[order[k]] = std::move(entry);
       } catch (...) {
         failures[order[k]] = std::current_exception();
       }
@@ -178,6 +221,7 @@ void writeConcurrently(const std::vector<PlannedOutput>& outputs, const fs::path
   for (auto& h : helpers) h.join();
   for (const auto& failure : failures)
     if (failure) std::rethrow_exception(failure);
+  return entries;
 }
 
 double roundedMs(double ms) { return std::round(ms * 10) / 10; }
@@ -191,9 +235,9 @@ std::string curvesJson(const BodyModel& m) {
 
 namespace {
 
-std::string manifestText(const BodyModel& m, const std::vector<PlannedOutput>& planned, double writeMs) {
+std::string manifestText(const BodyModel& m, const std::vector<json>& entries, double writeMs) {
   json outputs = json::array();
-  for (const auto& o : planned) outputs.push_back(o.entry);
+  for (const auto& entry : entries) outputs.push_back(entry);
   json inputs = json::array();
   for (const auto& p : m.recipe.input.files) inputs.push_back(p.string());
   json timings = json::object();
@@ -217,7 +261,11 @@ std::string manifestText(const BodyModel& m, const std::vector<PlannedOutput>& p
 
 }  // namespace
 
-std::string manifestJson(const BodyModel& m, double writeMs) { return manifestText(m, plan(m), writeMs); }
+std::string manifestJson(const BodyModel& m, double writeMs) {
+  std::vector<json> entries;
+  for (const auto& o : plan(m)) entries.push_back(o.entry);
+  return manifestText(m, entries, writeMs);
+}
 
 std::optional<std::vector<std::string>> earlierBuildOutput(const fs::path& folder) {
   std::ifstream in(folder / "manifest.json", std::ios::binary);
@@ -250,18 +298,23 @@ std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, c
   for (const auto& photo : {m.recipe.photos.lateral, m.recipe.photos.dorsal})
     if (photo) folderOptions.inputs.push_back(*photo);
   folderOptions.earlierOutput = earlierBuildOutput;
+  folderOptions.onCommitStep = options.onCommitStep;
   OutputFolder folder(dir, folderOptions);
   const fs::path staging = folder.staging();
+  std::vector<json> entries;
   try {
-    writeConcurrently(outputs, staging, resolveThreads(options.threads));
+    entries = writeConcurrently(outputs, staging, resolveThreads(options.threads), options.afterEachWrite);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const std::string manifest = manifestText(m, entries, ms);
+    writeTextFile(staging / "manifest.json", manifest);
+    if (options.afterEachWrite) options.afterEachWrite(staging / "manifest.json");
+    detail::checkWrittenText(staging / "manifest.json", manifest);
   } catch (const Error& e) {
     // Name the file the user asked for, not the staging folder it was being written in.
     const std::string where = e.where().file;
     if (e.kind() != ErrorKind::Io || where.rfind(staging.string(), 0) != 0) throw;
     throwIoError((dir / fs::path(where).lexically_relative(staging)).string(), e.message());
   }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  writeTextFile(staging / "manifest.json", manifestText(m, outputs, ms));
   folder.commit("manifest.json");
   std::vector<std::string> paths;
   for (const auto& o : outputs) paths.push_back(o.path);

@@ -154,6 +154,7 @@ TEST_F(OutputFolderTest, StagingFoldersOfKilledRunsAreRemoved) {
   const fs::path alive = root_ / (".out.partial-" + std::to_string(::getppid()));
   const fs::path otherFolder = root_ / (".notes.partial-" + std::to_string(child));
   for (const fs::path& p : {dead, oldStyle, alive, otherFolder}) put(p / "print.stl", "half written");
+  fs::create_directories(root_ / "out");  // in place, so the old set aside is not put back
   OutputFolder folder(root_ / "out");
   EXPECT_FALSE(fs::exists(dead));
   EXPECT_FALSE(fs::exists(oldStyle));

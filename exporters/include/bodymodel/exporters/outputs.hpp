@@ -11,8 +11,10 @@
 // earlier output (no bodymodel manifest.json) is refused unless the rules allow it; of an
 // earlier output only its own listed files are replaced or removed.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bodymodel/body_model.hpp"
@@ -24,6 +26,11 @@ struct WriteOptions {
                     // files do not depend on it
   bool force = false;  // write into a non-empty folder that is no earlier bodymodel output
                        // (its other files are kept); see output_folder.hpp for every rule
+  // Test seams, unset in production. afterEachWrite: called with each file in the staging
+  // folder right after it was written and before it is read back (a test may throw there, or
+  // damage the file). onCommitStep: see OutputFolderOptions.
+  std::function<void(const std::filesystem::path& file)> afterEachWrite;
+  std::function<void(std::string_view step)> onCommitStep;
 };
 
 // Writes every output of `model` (which must have run every stage) into `dir`. Returns the
