@@ -54,7 +54,7 @@ void checkShape(const TopoDS_Shape& shape, const std::filesystem::path& path) {
 void checkWritten(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) == 0)
-    throwIoError(path.string(), "the CAD writer produced no file");
+    throwIoError(path.string(), "the CAD writer produced no file" + writeFailureReason(path));
 }
 
 }  // namespace
@@ -94,7 +94,8 @@ void writeStep(const TopoDS_Shape& shape, const std::filesystem::path& path, con
   header.SetAuthorisation(hstring(""));
   header.SetDescriptionValue(1, hstring("specimen: " + specimen + "; units: mm"));
 
-  if (writer.Write(path.string().c_str()) != IFSelect_RetDone) throwIoError(path.string(), "cannot write the STEP file");
+  if (writer.Write(path.string().c_str()) != IFSelect_RetDone)
+    throwIoError(path.string(), "cannot write the STEP file" + writeFailureReason(path));
   checkWritten(path);
 }
 
@@ -124,7 +125,7 @@ void writeIges(const TopoDS_Shape& shape, const std::filesystem::path& path, con
 
   // Write through our own stream so that a failure is ours to report.
   writeFileWith(path, [&](std::ostream& out) {
-    if (!writer.Write(out)) throwIoError(path.string(), "cannot write the IGES file");
+    if (!writer.Write(out)) throwIoError(path.string(), "cannot write the IGES file" + writeFailureReason(path));
   });
   checkWritten(path);
 }

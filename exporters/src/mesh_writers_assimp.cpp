@@ -65,8 +65,9 @@ void exportToFile(const Mesh& mesh, const std::filesystem::path& path, const cha
   const auto scene = toAssimpScene(mesh, options);
   Assimp::Exporter exporter;
   if (exporter.Export(scene.get(), formatId, path.string()) != aiReturn_SUCCESS)
-    throwIoError(path.string(), std::string("assimp could not write the file: ") + exporter.GetErrorString());
-  if (!std::filesystem::exists(path)) throwIoError(path.string(), "assimp reported success but wrote no file");
+    throwIoError(path.string(),
+                 std::string("assimp could not write the file: ") + exporter.GetErrorString() + writeFailureReason(path));
+  if (!std::filesystem::exists(path)) throwIoError(path.string(), "assimp reported success but wrote no file" + writeFailureReason(path));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <atomic>
 #include <exception>
 #include <numeric>
@@ -18,6 +19,7 @@
 #include "bodymodel/exporters/validation_json.hpp"
 #include "bodymodel/text_file.hpp"
 #include "bodymodel/version.hpp"
+#include "bodymodel/warning_summary.hpp"
 #include "written_file_check.hpp"
 
 namespace bodymodel {
@@ -138,10 +140,42 @@ json curveList(const CurveSet& curves) {
   return list;
 }
 
-json warningList(const BodyModel& m) {
-  json list = json::array();
-  for (const auto& w : m.warnings) list.push_back(w.str());
-  return list;
+// At most this many lines go to warnings.txt: the counts by kind are complete, and a longer
+// list is read by no one (a warning on each of 10 million points made 947 MB).
+constexpr std::size_t kWarningFileLines = 10000;
+
+// The warnings as manifest.json and curves.json hold them: every one up to a few dozen;
+// beyond, the counts by kind with the first lines of each, and the file with the rest.
+void putWarnings(json& doc, const WarningSummary& s) {
+  doc["warnings"] = s.listed;
+  doc["warning_count"] = s.total;
+  if (s.complete) return;
+  json kinds = json::array();
+  for (const auto& k : s.kinds) kinds.push_back({{"kind", k.kind}, {"count", k.count}, {"first", k.first}});
+  doc["warning_kinds"] = kinds;
+  doc["warnings_file"] = "warnings.txt";
+}
+
+std::string warningsText(const Warnings& warnings) {
+  std::string text;
+  for (std::size_t i = 0; i < std::min(warnings.size(), kWarningFileLines); ++i) text += warnings[i].str() + "\n";
+  if (warnings.size() > kWarningFileLines)
+    text += fmt::format("... and {} more warnings ({} in all; manifest.json counts them by kind)\n",
+                        warnings.size() - kWarningFileLines, warnings.size());
+  return text;
+}
+
+void planWarnings(std::vector<PlannedOutput>& plan, const BodyModel& m) {
+  if (summariseWarnings(m.warnings).complete) return;
+  auto text = std::make_shared<const std::string>(warningsText(m.warnings));
+  plan.push_back({"warnings.txt",
+                  json{{"path", "warnings.txt"}, {"kind", "warnings"}, {"format", "text"}, {"warnings", m.warnings.size()},
+                       {"lines", std::min(m.warnings.size(), kWarningFileLines)}},
+                  0.0, [text](const fs::path& file) { writeTextFile(file, *text); },
+                  [text](const fs::path& file) {
+                    detail::checkWrittenText(file, *text);
+                    return json::object();
+                  }});
 }
 
 std::vector<PlannedOutput> plan(const BodyModel& m) {
@@ -150,6 +184,7 @@ std::vector<PlannedOutput> plan(const BodyModel& m) {
   planGrid(p, m, m.high, "high");
   planPrint(p, m);
   planSolid(p, m);
+  planWarnings(p, m);
   const std::string curves = curvesJson(m);
   p.push_back({"curves.json",
                json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
@@ -229,7 +264,8 @@ double roundedMs(double ms) { return std::round(ms * 10) / 10; }
 }  // namespace
 
 std::string curvesJson(const BodyModel& m) {
-  const json doc{{"body_length_mm", m.curves.bodyLengthMm}, {"curves", curveList(m.curves)}, {"warnings", warningList(m)}};
+  json doc{{"body_length_mm", m.curves.bodyLengthMm}, {"curves", curveList(m.curves)}};
+  putWarnings(doc, summariseWarnings(m.warnings));
   return doc.dump(2) + "\n";
 }
 
@@ -254,7 +290,7 @@ std::string manifestText(const BodyModel& m, const std::vector<json>& entries, d
                          {"stations_v", m.surface.stations}};
   manifest["outputs"] = outputs;
   manifest["quality"] = qualityJson(m);
-  manifest["warnings"] = warningList(m);
+  putWarnings(manifest, summariseWarnings(m.warnings));
   manifest["timings_ms"] = timings;
   return manifest.dump(2) + "\n";
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/text_file.hpp"
 #include "mesh_writers_common.hpp"
 
 namespace bodymodel::detail {
@@ -25,7 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void unlike(const fs::path& file, const std::string& what) {
-  throwIoError(file.string(), "the file as written is not what was meant: " + what);
+  errno = 0;  // only a full disk is a reason here, not what the reading set
+  throwIoError(file.string(), "the file as written is not what was meant: " + what + writeFailureReason(file));
 }
 
 std::string readAll(const fs::path& file) {

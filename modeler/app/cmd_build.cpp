@@ -3,11 +3,13 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 
 #include "bodymodel/exporters/outputs.hpp"
 #include "bodymodel/pipeline.hpp"
+#include "bodymodel/warning_summary.hpp"
 #include "commands.hpp"
 #include "inputs.hpp"
 
@@ -50,7 +52,9 @@ void printSummary(const BodyModel& m, std::size_t files, const std::string& dir)
              low.faces, low.vertices, m.high.grid.stations, m.high.grid.around, high.faces, high.vertices);
   fmt::print("  print: {} triangles, max chord {:.5f} mm, watertight {}, {} part(s), volume {:.1f} mm3\n", print.triangles,
              m.print.mesh.max_chord_mm, print.closed ? "yes" : "no", print.parts, print.volume ? *print.volume : 0.0);
-  for (const auto& w : m.warnings) fmt::print("  warning: {}\n", w.str());
+  const WarningSummary warnings = summariseWarnings(m.warnings);
+  for (const auto& line : warningReport(warnings)) fmt::print("  {}\n", line);
+  if (!warnings.complete) fmt::print("  the warnings one by one: {}\n", (std::filesystem::path(dir) / "warnings.txt").string());
 }
 
 void runBuild(const BuildArguments& a) {
@@ -65,8 +69,11 @@ void runBuild(const BuildArguments& a) {
   const auto files = writeOutputs(model, a.output, write);
   if (!a.quiet) printSummary(model, files.size(), a.output);
   // Quiet means no summary, not no warnings: those go to stderr.
-  if (a.quiet)
-    for (const auto& w : model.warnings) fmt::print(stderr, "warning: {}\n", w.str());
+  if (a.quiet) {
+    const WarningSummary warnings = summariseWarnings(model.warnings);
+    for (const auto& line : warningReport(warnings)) fmt::print(stderr, "{}\n", line);
+    if (!warnings.complete) fmt::print(stderr, "the warnings one by one: {}\n", (std::filesystem::path(a.output) / "warnings.txt").string());
+  }
   std::fflush(stdout);
 }
 

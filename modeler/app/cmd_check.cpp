@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "bodymodel/pipeline.hpp"
+#include "bodymodel/warning_summary.hpp"
 #include "commands.hpp"
 #include "inputs.hpp"
 
@@ -65,7 +66,7 @@ void runCheck(const CheckArguments& args) {
   printDeviation(m.surface);
   if (!m.warnings.empty()) {
     fmt::print("\n{} warning(s):\n", m.warnings.size());
-    for (const auto& w : m.warnings) fmt::print("  warning: {}\n", w.str());
+    for (const auto& line : warningReport(summariseWarnings(m.warnings))) fmt::print("  {}\n", line);
   }
   std::fflush(stdout);
 }

@@ -17,4 +17,9 @@ void writeTextFile(const std::filesystem::path& path, std::string_view contents)
 // it. An Io error the writer throws without a location is thrown again naming the path.
 void writeFileWith(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
+// Why writing `file` failed as the OS says it (": No space left on device"): from errno when it
+// holds a write error, else ": No space left on device" when the file system has no room left;
+// "" when neither tells. For writers whose failures carry no errno (streams, OCC, assimp).
+std::string writeFailureReason(const std::filesystem::path& file);
+
 }  // namespace bodymodel
