@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -221,4 +222,38 @@ TEST(BuildCommand, OutputFolderRulesProtectTheUsersFiles) {
   EXPECT_EQ(run("simulate -o " + cast.string()).status, 0);
   EXPECT_EQ(bytes(cast / "notes.txt"), "cast made 2026-03-02");
   for (const fs::path& p : {cast, out, foreign}) fs::remove_all(p);
+}
+
+// A session whose every point was recorded twice: hundreds of warnings of one kind, which the
+// terminal (stdout, and stderr with --quiet) summarises in a few lines naming warnings.txt.
+TEST(BuildCommand, ManyWarningsAreSummarisedOnTheTerminal) {
+  const fs::path dir = scratch("doubled");
+  fs::create_directories(dir);
+  std::ifstream session(std::string(BODYMODEL_SOURCE_DIR) + "/samples/albifrons/session.txt");
+  std::ofstream doubled(dir / "session.txt");
+  std::size_t points = 0;
+  for (std::string line; std::getline(session, line);) {
+    doubled << line << "\n";
+    if (!line.empty() && (std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-')) {
+      doubled << line << "\n";
+      ++points;
+    }
+  }
+  doubled.close();
+  const fs::path out = dir / "out";
+  const ProgramRun r = run("build " + (dir / "session.txt").string() + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find(" warnings of 1 kind(s); the first of each kind:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" x duplicate point in '…' removed (repeats line #)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the warnings one by one: " + (out / "warnings.txt").string()), std::string::npos) << r.out;
+  std::size_t lines = 0;
+  for (const char c : r.out) lines += c == '\n';
+  EXPECT_LT(lines, 20u) << r.out;
+  EXPECT_GT(points, 400u);
+  const ProgramRun quiet = bodymodel::test::runProgram("build " + (dir / "session.txt").string() + " -o " + out.string() + " --quiet",
+                                                       "2>&1 >/dev/null");
+  EXPECT_EQ(quiet.status, 0) << quiet.out;
+  EXPECT_NE(quiet.out.find(" x duplicate point in '…' removed"), std::string::npos) << quiet.out;
+  EXPECT_TRUE(fs::exists(out / "warnings.txt"));
+  fs::remove_all(dir);
 }

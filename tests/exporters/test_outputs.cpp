@@ -135,3 +135,64 @@ TEST(Outputs, AModelThatStoppedEarlyIsRefused) {
   EXPECT_THROW(writeOutputs(partial, out), Error);
   EXPECT_FALSE(fs::exists(out));
 }
+
+// Each mesh file's entry says what the file holds: triangles in STL, 3MF and glTF (a quad is two),
+// the faces as they are (quads too) in OBJ, PLY and OFF.
+TEST(Outputs, EachMeshEntryCountsWhatItsFileHolds) {
+  const fs::path out = scratch("held");
+  writeOutputs(sample(), out);
+  nlohmann::json m;
+  std::ifstream(out / "manifest.json") >> m;
+  const MeshValidation& low = sample().low.validation;
+  ASSERT_GT(low.quadFaces, 0u);
+  for (const std::string f : {"low-15x6.stl", "low-15x6.3mf", "low-15x6.gltf"}) {
+    const auto& o = *output(m, f);
+    EXPECT_EQ(o["faces"], low.triangles) << f;
+    EXPECT_EQ(o["validation"]["quad_faces"], 0) << f;
+    EXPECT_EQ(o["validation"]["closed"], low.closed) << f;
+  }
+  for (const std::string f : {"low-15x6.obj", "low-15x6.ply", "low-15x6.off"}) {
+    const auto& o = *output(m, f);
+    EXPECT_EQ(o["faces"], low.faces) << f;
+    EXPECT_EQ(o["validation"]["quad_faces"], low.quadFaces) << f;
+  }
+  const auto& print = *output(m, "print.3mf");
+  EXPECT_EQ(print["faces"], sample().print.validation.triangles);
+  EXPECT_NEAR(print["validation"]["volume_mm3"].get<double>(), *sample().print.validation.volume, 1e-3)
+      << "float32 coordinates move the volume by far less than a µm³ per mm³";
+  fs::remove_all(out);
+}
+
+// A warning on each of many points (as a 10-million-point curve gives) makes neither
+// manifest.json nor curves.json grow with them: counts by kind, the first lines of each, and
+// warnings.txt (listed in the manifest) with at most 10,000 lines.
+TEST(Outputs, ManyWarningsAreSummarisedByKind) {
+  BodyModel m = sample();
+  for (std::size_t i = 0; i < 200000; ++i)
+    m.warnings.push_back(Warning{SourceLocation{"session.txt", i + 10, 0}, "duplicate point in 'dorsal rail' removed (repeats line " +
+                                                                             std::to_string(i + 9) + ")"});
+  const fs::path out = scratch("warnings");
+  const auto paths = writeOutputs(m, out);
+  EXPECT_LT(fs::file_size(out / "manifest.json"), 40000u);
+  EXPECT_LT(fs::file_size(out / "curves.json"), 20000u);
+  nlohmann::json manifest;
+  std::ifstream(out / "manifest.json") >> manifest;
+  EXPECT_EQ(manifest["warning_count"], m.warnings.size());
+  ASSERT_EQ(manifest["warning_kinds"].size(), 2u);
+  EXPECT_EQ(manifest["warning_kinds"][1]["kind"], "duplicate point in '…' removed (repeats line #)");
+  EXPECT_EQ(manifest["warning_kinds"][1]["count"], 200000);
+  EXPECT_EQ(manifest["warning_kinds"][1]["first"].size(), 5u);
+  EXPECT_EQ(manifest["warnings_file"], "warnings.txt");
+  ASSERT_TRUE(output(manifest, "warnings.txt"));
+  std::ifstream list(out / "warnings.txt");
+  std::size_t lines = 0;
+  std::string line, first, last;
+  while (std::getline(list, line)) {
+    if (lines++ == 0) first = line;
+    last = line;
+  }
+  EXPECT_EQ(lines, 10001u);
+  EXPECT_EQ(first, m.warnings.front().str());
+  EXPECT_EQ(last, "... and 190001 more warnings (200001 in all; manifest.json counts them by kind)");
+  fs::remove_all(out);
+}
