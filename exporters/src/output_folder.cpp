@@ -175,12 +175,7 @@ void OutputFolder::step(std::string_view name) const {
 
 void OutputFolder::commit(const std::string& last) {
   step("staged");
-  // Every staged file reaches the disk before any name changes.
-  for (const auto& entry : fs::directory_iterator(staging_)) {
-    if (!entry.is_regular_file()) continue;
-    if (const auto why = syncPath(entry.path(), false))
-      throwIoError((destination_ / entry.path().filename()).string(), "cannot write the file to disk: " + *why);
-  }
+  syncStagedFiles();
   std::error_code ec;
   const bool destinationThere = fs::is_directory(target_, ec);
   if (destinationThere && !carryOverUnwrittenFiles()) {
@@ -204,6 +199,31 @@ void OutputFolder::commit(const std::string& last) {
   syncPath(target_.parent_path(), true);  // the new name on disk; the set is in place either way
   if (!oldSet.empty()) fs::remove_all(oldSet, ec);  // left to the next run when it fails
   step("removed");
+}
+
+// Every staged file reaches the disk before any name changes. Writeback of all of them starts
+// first, so that the disk takes them together rather than one fsync after the other.
+void OutputFolder::syncStagedFiles() const {
+  struct Staged {
+    fs::path file;
+    int fd = -1;
+    int error = 0;  // of open()
+  };
+  std::vector<Staged> files;
+  for (const auto& entry : fs::directory_iterator(staging_)) {
+    if (!entry.is_regular_file()) continue;
+    const int fd = ::open(entry.path().c_str(), O_RDONLY | O_CLOEXEC);
+    files.push_back({entry.path(), fd, fd < 0 ? errno : 0});
+    if (fd >= 0) ::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+  }
+  std::optional<std::pair<fs::path, std::string>> failure;
+  for (const Staged& s : files) {
+    const int error = s.fd < 0 ? s.error : ::fsync(s.fd) == 0 ? 0 : errno;
+    if (s.fd >= 0) ::close(s.fd);
+    if (error != 0 && !failure) failure.emplace(s.file, osReason(error));
+  }
+  if (failure)
+    throwIoError((destination_ / failure->first.filename()).string(), "cannot write the file to disk: " + failure->second);
 }
 
 // Hard links in the staging folder to what the destination holds that this run does not write

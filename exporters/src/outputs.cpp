@@ -34,23 +34,46 @@ struct PlannedOutput {
   double work = 0.0;    // about how long it takes, in triangles written (for the order of writing)
   std::function<void(const fs::path& file)> write;
   // Reads the written file back and throws an Io error naming it when it is not what was meant;
-  // returns the entry's fields as found in the file (counts and validation of a mesh).
-  std::function<json(const fs::path& file)> verify;
+  // returns what gives the entry's fields as found in the file (counts and validation of a
+  // mesh), to be called once every file was checked (a validation may come from another thread).
+  std::function<std::function<json()>(const fs::path& file)> verify;
 };
 
-// A mesh file's counts and validation, from the file as written.
-json checkedMeshFile(const fs::path& file, const Mesh& mesh, const MeshValidation& inMemory) {
-  const Mesh written = detail::readWrittenMesh(file);
-  detail::expectSameMesh(written, mesh, file);
-  const MeshValidation v = detail::writtenMeshValidation(written, inMemory);
-  return json{{"faces", v.faces}, {"vertices", v.vertices}, {"validation", validationJson(v)}};
+// A check that adds no fields to the entry.
+template <typename Check>
+std::function<std::function<json()>(const fs::path&)> plainCheck(Check check) {
+  return [check](const fs::path& file) {
+    check(file);
+    return std::function<json()>([] { return json::object(); });
+  };
+}
+
+bool triangleFormat(OutputFormat format) {
+  return format == OutputFormat::Stl || format == OutputFormat::StlAscii || format == OutputFormat::ThreeMf ||
+         format == OutputFormat::Gltf || format == OutputFormat::Glb;
 }
 
 // The faces a file of `format` holds: triangles in triangle formats, the mesh's faces otherwise.
-std::size_t facesHeld(const MeshValidation& v, OutputFormat format) {
-  const bool triangles = format == OutputFormat::Stl || format == OutputFormat::StlAscii || format == OutputFormat::ThreeMf ||
-                         format == OutputFormat::Gltf || format == OutputFormat::Glb;
-  return triangles ? v.triangles : v.faces;
+std::size_t facesHeld(const MeshValidation& v, OutputFormat format) { return triangleFormat(format) ? v.triangles : v.faces; }
+
+using Validations = std::shared_ptr<detail::WrittenMeshValidations>;
+
+// How a mesh file is checked: read back, compared with `mesh`, its counts and validation taken
+// from what it holds.
+std::function<std::function<json()>(const fs::path&)> meshFileCheck(const Mesh& mesh, const MeshValidation& inMemory,
+                                                                    OutputFormat format, Validations validations) {
+  return [&mesh, &inMemory, format, validations](const fs::path& file) {
+    const Mesh written = detail::readWrittenMesh(file);
+    detail::expectSameMesh(written, mesh, file);
+    const detail::MeshLayout layout = format == OutputFormat::StlAscii ? detail::MeshLayout::DecimalTriangles
+                                      : triangleFormat(format)          ? detail::MeshLayout::Float32Triangles
+                                                                        : detail::MeshLayout::Faces;
+    const std::shared_future<MeshValidation> validation = validations->of(written, mesh, layout, inMemory);
+    return std::function<json()>([validation] {
+      const MeshValidation& v = validation.get();
+      return json{{"faces", v.faces}, {"vertices", v.vertices}, {"validation", validationJson(v)}};
+    });
+  };
 }
 
 // About as long as writing this many triangles: the solid's STEP or IGES (measured on the sample).
@@ -68,7 +91,8 @@ MeshWriteOptions meshOptions(const BodyModel& m, OutputFormat format) {
   return o;
 }
 
-void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMeshResult& g, const char* name) {
+void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMeshResult& g, const char* name,
+              const Validations& validations) {
   const std::string stem = fmt::format("{}-{}x{}", name, g.grid.stations, g.grid.around);
   for (OutputFormat f : m.recipe.formats) {
     if (!isMeshFormat(f)) continue;
@@ -78,16 +102,16 @@ void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMe
                {"validation", validationJson(g.validation)}};
     plan.push_back({path, std::move(entry), static_cast<double>(g.validation.triangles),
                     [&m, &g, f](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f)); },
-                    [&g](const fs::path& file) { return checkedMeshFile(file, g.mesh, g.validation); }});
+                    meshFileCheck(g.mesh, g.validation, f, validations)});
     if (f == OutputFormat::Gltf) {  // the buffer the .gltf refers to, written and checked with it
       const std::string buffer = fs::path(path).replace_extension(".bin").string();
       plan.push_back({buffer, json{{"path", buffer}, {"kind", "buffer"}, {"format", "bin"}, {"of", path}}, 0.0,
-                      [](const fs::path&) {}, [](const fs::path&) { return json::object(); }});
+                      [](const fs::path&) {}, plainCheck([](const fs::path&) {})});
     }
   }
 }
 
-void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m) {
+void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m, const Validations& validations) {
   const MeshValidation& v = m.print.validation;
   for (OutputFormat f : {OutputFormat::Stl, OutputFormat::StlAscii, OutputFormat::ThreeMf}) {
     if (!m.recipe.formats.count(f)) continue;
@@ -96,7 +120,7 @@ void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m) {
                {"vertices", v.vertices}, {"validation", validationJson(v)}};
     plan.push_back({path, std::move(entry), static_cast<double>(v.triangles),
                     [&m, f](const fs::path& file) { writeMesh(m.print.mesh.mesh, file, meshOptions(m, f)); },
-                    [&m](const fs::path& file) { return checkedMeshFile(file, m.print.mesh.mesh, m.print.validation); }});
+                    meshFileCheck(m.print.mesh.mesh, m.print.validation, f, validations)});
   }
 }
 
@@ -106,18 +130,12 @@ void planSolid(std::vector<PlannedOutput>& plan, const BodyModel& m) {
     plan.push_back({"surface.step",
                     json{{"path", "surface.step"}, {"kind", "surface"}, {"format", "step"}, {"volume_mm3", m.solid.volumeMm3}},
                     kCadWork, [&m, cad](const fs::path& file) { writeStep(m.solid.solid, file, cad); },
-                    [](const fs::path& file) {
-                      detail::checkWrittenStep(file);
-                      return json::object();
-                    }});
+                    plainCheck(detail::checkWrittenStep)});
   if (m.recipe.formats.count(OutputFormat::Iges))
     plan.push_back({"surface.igs",
                     json{{"path", "surface.igs"}, {"kind", "surface"}, {"format", "iges"}, {"volume_mm3", m.solid.volumeMm3}},
                     kCadWork, [&m, cad](const fs::path& file) { writeIges(m.solid.solid, file, cad); },
-                    [](const fs::path& file) {
-                      detail::checkWrittenIges(file);
-                      return json::object();
-                    }});
+                    plainCheck(detail::checkWrittenIges)});
 }
 
 json curveJson(const FairedCurve& c, bool section) {
@@ -172,27 +190,22 @@ void planWarnings(std::vector<PlannedOutput>& plan, const BodyModel& m) {
                   json{{"path", "warnings.txt"}, {"kind", "warnings"}, {"format", "text"}, {"warnings", m.warnings.size()},
                        {"lines", std::min(m.warnings.size(), kWarningFileLines)}},
                   0.0, [text](const fs::path& file) { writeTextFile(file, *text); },
-                  [text](const fs::path& file) {
-                    detail::checkWrittenText(file, *text);
-                    return json::object();
-                  }});
+                  plainCheck([text](const fs::path& file) { detail::checkWrittenText(file, *text); })});
 }
 
 std::vector<PlannedOutput> plan(const BodyModel& m) {
   std::vector<PlannedOutput> p;
-  planGrid(p, m, m.low, "low");
-  planGrid(p, m, m.high, "high");
-  planPrint(p, m);
+  const auto validations = std::make_shared<detail::WrittenMeshValidations>();
+  planGrid(p, m, m.low, "low", validations);
+  planGrid(p, m, m.high, "high", validations);
+  planPrint(p, m, validations);
   planSolid(p, m);
   planWarnings(p, m);
   const std::string curves = curvesJson(m);
   p.push_back({"curves.json",
                json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
                0.0, [curves](const fs::path& file) { writeTextFile(file, curves); },
-               [curves](const fs::path& file) {
-                 detail::checkWrittenText(file, curves);
-                 return json::object();
-               }});
+               plainCheck([curves](const fs::path& file) { detail::checkWrittenText(file, curves); })});
   return p;
 }
 
@@ -232,7 +245,7 @@ std::vector<json> writeConcurrently(const std::vector<PlannedOutput>& outputs, c
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return outputs[a].work > outputs[b].work; });
   std::vector<std::exception_ptr> failures(outputs.size());
-  std::vector<json> entries(outputs.size());
+  std::vector<std::function<json()>> found(outputs.size());
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
     for (std::size_t k; (k = next++) < order.size();) {
@@ -241,10 +254,7 @@ std::vector<json> writeConcurrently(const std::vector<PlannedOutput>& outputs, c
         const fs::path file = dir / o.path;
         o.write(file);
         if (afterEachWrite) afterEachWrite(file);
-        json entry = o.entry;
-        const json found = o.verify(file);
-        for (const auto& [key, value] : found.items()) entry[key] = value;
-        entries[order[k]] = std::move(entry);
+        found[order[k]] = o.verify(file);
       } catch (...) {
         failures[order[k]] = std::current_exception();
       }
@@ -256,6 +266,12 @@ std::vector<json> writeConcurrently(const std::vector<PlannedOutput>& outputs, c
   for (auto& h : helpers) h.join();
   for (const auto& failure : failures)
     if (failure) std::rethrow_exception(failure);
+  std::vector<json> entries;
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    entries.push_back(outputs[k].entry);
+    const json fields = found[k]();
+    for (const auto& [key, value] : fields.items()) entries.back()[key] = value;
+  }
   return entries;
 }
 

@@ -119,7 +119,10 @@ Mesh::Face face(const std::vector<std::uint32_t>& corners, const fs::path& file)
 // STL corners merged by exact position (+0 and -0 alike).
 class CornerMerger {
  public:
-  explicit CornerMerger(Mesh& mesh) : mesh_(mesh) {}
+  CornerMerger(Mesh& mesh, std::size_t expectedVertices) : mesh_(mesh) {
+    index_.reserve(expectedVertices);
+    mesh_.vertices.reserve(expectedVertices);
+  }
   std::uint32_t index(const Eigen::Vector3d& p) {
     const Key key{bits(p.x()), bits(p.y()), bits(p.z())};
     const auto [it, inserted] = index_.try_emplace(key, static_cast<std::uint32_t>(mesh_.vertices.size()));
@@ -143,7 +146,7 @@ class CornerMerger {
 
 Mesh readStl(const std::string& bytes, const fs::path& file) {
   Mesh mesh;
-  CornerMerger merger(mesh);
+  CornerMerger merger(mesh, bytes.size() / 100);
   if (bytes.rfind("solid", 0) == 0) {  // ASCII: the binary header never starts so
     Words words(bytes, file);
     words.word();
@@ -502,7 +505,9 @@ void expectSameMesh(const Mesh& written, const Mesh& mesh, const fs::path& file)
       if (!samePosition(written.vertices[v], mesh.vertices[v])) unlike(file, fmt::format("vertex {} differs from the mesh written", v));
 }
 
-MeshValidation writtenMeshValidation(const Mesh& written, const MeshValidation& inMemory) {
+namespace {
+
+MeshValidation validationOf(const Mesh& written, const MeshValidation& inMemory) {
   MeshValidationOptions options;
   options.checkSelfIntersections = false;
   options.threads = 1;
@@ -510,6 +515,25 @@ MeshValidation writtenMeshValidation(const Mesh& written, const MeshValidation& 
   v.selfIntersectionsChecked = inMemory.selfIntersectionsChecked;
   v.selfIntersecting = inMemory.selfIntersecting;
   return v;
+}
+
+}  // namespace
+
+std::shared_future<MeshValidation> WrittenMeshValidations::of(const Mesh& written, const Mesh& mesh, MeshLayout layout,
+                                                              const MeshValidation& inMemory) {
+  std::promise<MeshValidation> mine;
+  std::shared_future<MeshValidation> result = mine.get_future().share();
+  if (written.vertices.size() == mesh.vertices.size()) {  // else STL merged some: a mesh of its own
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto [at, first] = computed_.try_emplace({&mesh, layout}, result);
+    if (!first) return at->second;
+  }
+  try {
+    mine.set_value(validationOf(written, inMemory));
+  } catch (...) {
+    mine.set_exception(std::current_exception());
+  }
+  return result;
 }
 
 void checkWrittenStep(const fs::path& file) {

@@ -65,6 +65,7 @@ class OutputFolder {
 
  private:
   void step(std::string_view name) const;
+  void syncStagedFiles() const;
   bool carryOverUnwrittenFiles();
   std::filesystem::path swapIn();
   void moveFilesIn(const std::string& last);
