@@ -1,6 +1,8 @@
 #include "bodymodel/exporters/outputs.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -164,9 +166,10 @@ constexpr std::size_t kWarningFileLines = 10000;
 
 // The warnings as manifest.json and curves.json hold them: every one up to a few dozen;
 // beyond, the counts by kind with the first lines of each, and the file with the rest.
-void putWarnings(json& doc, const WarningSummary& s) {
+// curves.json carries the count only then, so that it stays as it was for a usual session.
+void putWarnings(json& doc, const WarningSummary& s, bool alwaysCount) {
   doc["warnings"] = s.listed;
-  doc["warning_count"] = s.total;
+  if (alwaysCount || !s.complete) doc["warning_count"] = s.total;
   if (s.complete) return;
   json kinds = json::array();
   for (const auto& k : s.kinds) kinds.push_back({{"kind", k.kind}, {"count", k.count}, {"first", k.first}});
@@ -235,6 +238,15 @@ json qualityJson(const BodyModel& m) {
   return q;
 }
 
+// Asks the disk to take the file now, so that it works while the other files are written and
+// the fsync of the commit has little left to wait for.
+void startWriteback(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;  // the commit's fsync reports what is wrong
+  ::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+  ::close(fd);
+}
+
 // Writes and checks every output in `dir` on up to `threads` threads, the longest first, each
 // thread taking the next file when it is done with one. The files do not depend on the order.
 // When writes fail, the error of the first failing output in plan order is thrown. Returns the
@@ -255,6 +267,7 @@ std::vector<json> writeConcurrently(const std::vector<PlannedOutput>& outputs, c
         o.write(file);
         if (afterEachWrite) afterEachWrite(file);
         found[order[k]] = o.verify(file);
+        startWriteback(file);
       } catch (...) {
         failures[order[k]] = std::current_exception();
       }
@@ -281,7 +294,7 @@ double roundedMs(double ms) { return std::round(ms * 10) / 10; }
 
 std::string curvesJson(const BodyModel& m) {
   json doc{{"body_length_mm", m.curves.bodyLengthMm}, {"curves", curveList(m.curves)}};
-  putWarnings(doc, summariseWarnings(m.warnings));
+  putWarnings(doc, summariseWarnings(m.warnings), false);
   return doc.dump(2) + "\n";
 }
 
@@ -306,7 +319,7 @@ std::string manifestText(const BodyModel& m, const std::vector<json>& entries, d
                          {"stations_v", m.surface.stations}};
   manifest["outputs"] = outputs;
   manifest["quality"] = qualityJson(m);
-  putWarnings(manifest, summariseWarnings(m.warnings));
+  putWarnings(manifest, summariseWarnings(m.warnings), true);
   manifest["timings_ms"] = timings;
   return manifest.dump(2) + "\n";
 }

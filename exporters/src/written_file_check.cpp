@@ -32,10 +32,12 @@ namespace fs = std::filesystem;
 }
 
 std::string readAll(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) unlike(file, "it cannot be read back");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) unlike(file, "it cannot be read back");
+  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!in) unlike(file, "it cannot be read back");
   return bytes;
 }
 

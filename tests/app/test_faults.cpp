@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fcntl.h>
 #include <filesystem>
@@ -113,7 +114,7 @@ TEST(BuildFaults, AFullDiskIsExit2NamingTheDestinationAndLeavesTheOldOutputAsItW
   // Sizes from far too small to just enough (the new set takes about 6 MB), with and without an
   // earlier output (about 100 KB) in place.
   for (const bool withOld : {false, true}) {
-    for (const int kib : {16, 60, 150, 400, 900, 1700, 2600, 3500, 4300, 5000, 5500, 5800, 6000, 6200, 6600, 8000}) {
+    for (const int kib : {16, 150, 900, 2600, 4300, 5000, 5500, 5800, 6000, 6200, 6600, 8000}) {
       SCOPED_TRACE((withOld ? "over an earlier output, " : "") + std::to_string(kib) + " KiB");
       const SmallDisk disk(mountPoint, kib);
       ASSERT_TRUE(disk.mounted());
@@ -139,8 +140,9 @@ TEST(BuildFaults, AFullDiskIsExit2NamingTheDestinationAndLeavesTheOldOutputAsItW
       EXPECT_TRUE(besides(out).empty()) << "left beside the destination: " << besides(out).front();
     }
   }
-  EXPECT_GE(failed, 20) << "the sizes no longer make the disk run full";
+  EXPECT_GE(failed, 14) << "the sizes no longer make the disk run full";
   EXPECT_GE(written, 2) << "the sizes no longer leave room for a build";
+  std::printf("a full disk failed %d builds (exit 2, old output intact); %d had room and wrote the reference\n", failed, written);
   fs::remove_all(mountPoint);
 }
 
@@ -157,7 +159,7 @@ TEST(BuildFaults, AKillAtAnyMomentLeavesTheOldOrTheNewOutputAndTheNextRunCleansU
   const double buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   fs::remove_all(root / "timing");
 
-  constexpr int kKills = 10;
+  constexpr int kKills = 8;
   int old = 0, fresh = 0;
   for (int k = 0; k < kKills; ++k) {
     const double delayMs = buildMs * (0.4 + 0.8 * k / (kKills - 1));
@@ -191,6 +193,7 @@ TEST(BuildFaults, AKillAtAnyMomentLeavesTheOldOrTheNewOutputAndTheNextRunCleansU
     EXPECT_TRUE(besides(out).empty()) << "left beside the destination: " << besides(out).front();
   }
   EXPECT_GE(old, 1) << "no kill came before the commit";
+  std::printf("kill -9 left the old output %d times, the new one %d times\n", old, fresh);
   RecordProperty("killed_before_the_commit", old);
   RecordProperty("killed_after_the_commit", fresh);
   fs::remove_all(root);

@@ -5,8 +5,11 @@
 //   surface.step, surface.igs  the closed solid
 //   curves.json                the faired curves, their figures and the warnings
 //   manifest.json              every output with its counts and validation, the fit, timings
-// Files go to a temporary sibling folder and move into place only when every file was written
-// (OutputFolder), so a failure leaves the destination as it was. The folder is the user's:
+//   warnings.txt               more than 30 warnings only: each one (at most 10,000 lines)
+// Files go to a temporary sibling folder; each is read back and compared with what was meant
+// (a mesh file with the mesh, corner by corner; manifest counts and validations come from the
+// files as read back), and the set takes the destination's name in one atomic exchange only
+// when all are right (OutputFolder), so a failure or a kill leaves the destination as it was. The folder is the user's:
 // one that holds an input, a file, the current folder, or a non-empty folder that is no
 // earlier output (no bodymodel manifest.json) is refused unless the rules allow it; of an
 // earlier output only its own listed files are replaced or removed.
@@ -34,8 +37,8 @@ struct WriteOptions {
 };
 
 // Writes every output of `model` (which must have run every stage) into `dir`. Returns the
-// paths written, relative to `dir`, manifest.json last. Throws an Io error naming the file
-// that could not be written.
+// paths written, relative to `dir`, manifest.json last. Throws an Io error naming the file (at
+// `dir`) that could not be written or does not read back as meant, with the OS's reason.
 std::vector<std::string> writeOutputs(const BodyModel& model, const std::filesystem::path& dir, const WriteOptions& options = {});
 
 // The text of manifest.json for `model` as writeOutputs names its files; `writeMs` is
