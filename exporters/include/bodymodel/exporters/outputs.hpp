@@ -9,10 +9,10 @@
 // Files go to a temporary sibling folder; each is read back and compared with what was meant
 // (a mesh file with the mesh, corner by corner; manifest counts and validations come from the
 // files as read back), and the set takes the destination's name in one atomic exchange only
-// when all are right (OutputFolder), so a failure or a kill leaves the destination as it was. The folder is the user's:
-// one that holds an input, a file, the current folder, or a non-empty folder that is no
-// earlier output (no bodymodel manifest.json) is refused unless the rules allow it; of an
-// earlier output only its own listed files are replaced or removed.
+// when all are right (OutputFolder), so a failure or a kill leaves the destination as it was.
+// The folder is the user's: one that holds an input, a file, the current folder, or a
+// non-empty folder that is no earlier output (no bodymodel manifest.json) is refused unless
+// the rules allow it; of an earlier output only its own listed files are replaced or removed.
 #include <filesystem>
 #include <functional>
 #include <optional>
