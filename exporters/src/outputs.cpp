@@ -1,11 +1,14 @@
 #include "bodymodel/exporters/outputs.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <atomic>
 #include <exception>
 #include <numeric>
@@ -18,19 +21,62 @@
 #include "bodymodel/exporters/validation_json.hpp"
 #include "bodymodel/text_file.hpp"
 #include "bodymodel/version.hpp"
+#include "bodymodel/warning_summary.hpp"
+#include "written_file_check.hpp"
 
 namespace bodymodel {
 namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
-// One file of the output folder: its manifest entry, and how to write it.
+// One file of the output folder: its manifest entry, how to write it, and how to check it.
 struct PlannedOutput {
   std::string path;     // relative to the folder
-  json entry;           // as listed in manifest.json
+  json entry;           // as listed in manifest.json (from the model in memory)
   double work = 0.0;    // about how long it takes, in triangles written (for the order of writing)
   std::function<void(const fs::path& file)> write;
+  // Reads the written file back and throws an Io error naming it when it is not what was meant;
+  // returns what gives the entry's fields as found in the file (counts and validation of a
+  // mesh), to be called once every file was checked (a validation may come from another thread).
+  std::function<std::function<json()>(const fs::path& file)> verify;
 };
+
+// A check that adds no fields to the entry.
+template <typename Check>
+std::function<std::function<json()>(const fs::path&)> plainCheck(Check check) {
+  return [check](const fs::path& file) {
+    check(file);
+    return std::function<json()>([] { return json::object(); });
+  };
+}
+
+bool triangleFormat(OutputFormat format) {
+  return format == OutputFormat::Stl || format == OutputFormat::StlAscii || format == OutputFormat::ThreeMf ||
+         format == OutputFormat::Gltf || format == OutputFormat::Glb;
+}
+
+// The faces a file of `format` holds: triangles in triangle formats, the mesh's faces otherwise.
+std::size_t facesHeld(const MeshValidation& v, OutputFormat format) { return triangleFormat(format) ? v.triangles : v.faces; }
+
+using Validations = std::shared_ptr<detail::WrittenMeshValidations>;
+
+// How a mesh file is checked: read back, compared with `mesh`, its counts and validation taken
+// from what it holds.
+std::function<std::function<json()>(const fs::path&)> meshFileCheck(const Mesh& mesh, const MeshValidation& inMemory,
+                                                                    OutputFormat format, Validations validations) {
+  return [&mesh, &inMemory, format, validations](const fs::path& file) {
+    const Mesh written = detail::readWrittenMesh(file);
+    detail::expectSameMesh(written, mesh, file);
+    const detail::MeshLayout layout = format == OutputFormat::StlAscii ? detail::MeshLayout::DecimalTriangles
+                                      : triangleFormat(format)          ? detail::MeshLayout::Float32Triangles
+                                                                        : detail::MeshLayout::Faces;
+    const std::shared_future<MeshValidation> validation = validations->of(written, mesh, layout, inMemory);
+    return std::function<json()>([validation] {
+      const MeshValidation& v = validation.get();
+      return json{{"faces", v.faces}, {"vertices", v.vertices}, {"validation", validationJson(v)}};
+    });
+  };
+}
 
 // About as long as writing this many triangles: the solid's STEP or IGES (measured on the sample).
 constexpr double kCadWork = 40000;
@@ -47,33 +93,36 @@ MeshWriteOptions meshOptions(const BodyModel& m, OutputFormat format) {
   return o;
 }
 
-void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMeshResult& g, const char* name) {
+void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMeshResult& g, const char* name,
+              const Validations& validations) {
   const std::string stem = fmt::format("{}-{}x{}", name, g.grid.stations, g.grid.around);
   for (OutputFormat f : m.recipe.formats) {
     if (!isMeshFormat(f)) continue;
     const std::string path = fileName(stem, f);
-    json entry{{"path", path}, {"kind", "grid-mesh"}, {"format", toString(f)}, {"faces", g.validation.faces},
+    json entry{{"path", path}, {"kind", "grid-mesh"}, {"format", toString(f)}, {"faces", facesHeld(g.validation, f)},
                {"vertices", g.validation.vertices}, {"grid", {g.grid.stations, g.grid.around}},
                {"validation", validationJson(g.validation)}};
     plan.push_back({path, std::move(entry), static_cast<double>(g.validation.triangles),
-                    [&m, &g, f](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f)); }});
-    if (f == OutputFormat::Gltf) {  // the buffer the .gltf refers to, written with it
+                    [&m, &g, f](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f)); },
+                    meshFileCheck(g.mesh, g.validation, f, validations)});
+    if (f == OutputFormat::Gltf) {  // the buffer the .gltf refers to, written and checked with it
       const std::string buffer = fs::path(path).replace_extension(".bin").string();
       plan.push_back({buffer, json{{"path", buffer}, {"kind", "buffer"}, {"format", "bin"}, {"of", path}}, 0.0,
-                      [](const fs::path&) {}});
+                      [](const fs::path&) {}, plainCheck([](const fs::path&) {})});
     }
   }
 }
 
-void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m) {
+void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m, const Validations& validations) {
   const MeshValidation& v = m.print.validation;
   for (OutputFormat f : {OutputFormat::Stl, OutputFormat::StlAscii, OutputFormat::ThreeMf}) {
     if (!m.recipe.formats.count(f)) continue;
     const std::string path = fileName("print", f);
-    json entry{{"path", path}, {"kind", "print-mesh"}, {"format", toString(f)}, {"faces", v.faces},
+    json entry{{"path", path}, {"kind", "print-mesh"}, {"format", toString(f)}, {"faces", facesHeld(v, f)},
                {"vertices", v.vertices}, {"validation", validationJson(v)}};
     plan.push_back({path, std::move(entry), static_cast<double>(v.triangles),
-                    [&m, f](const fs::path& file) { writeMesh(m.print.mesh.mesh, file, meshOptions(m, f)); }});
+                    [&m, f](const fs::path& file) { writeMesh(m.print.mesh.mesh, file, meshOptions(m, f)); },
+                    meshFileCheck(m.print.mesh.mesh, m.print.validation, f, validations)});
   }
 }
 
@@ -82,11 +131,13 @@ void planSolid(std::vector<PlannedOutput>& plan, const BodyModel& m) {
   if (m.recipe.formats.count(OutputFormat::Step))
     plan.push_back({"surface.step",
                     json{{"path", "surface.step"}, {"kind", "surface"}, {"format", "step"}, {"volume_mm3", m.solid.volumeMm3}},
-                    kCadWork, [&m, cad](const fs::path& file) { writeStep(m.solid.solid, file, cad); }});
+                    kCadWork, [&m, cad](const fs::path& file) { writeStep(m.solid.solid, file, cad); },
+                    plainCheck(detail::checkWrittenStep)});
   if (m.recipe.formats.count(OutputFormat::Iges))
     plan.push_back({"surface.igs",
                     json{{"path", "surface.igs"}, {"kind", "surface"}, {"format", "iges"}, {"volume_mm3", m.solid.volumeMm3}},
-                    kCadWork, [&m, cad](const fs::path& file) { writeIges(m.solid.solid, file, cad); }});
+                    kCadWork, [&m, cad](const fs::path& file) { writeIges(m.solid.solid, file, cad); },
+                    plainCheck(detail::checkWrittenIges)});
 }
 
 json curveJson(const FairedCurve& c, bool section) {
@@ -109,22 +160,55 @@ json curveList(const CurveSet& curves) {
   return list;
 }
 
-json warningList(const BodyModel& m) {
-  json list = json::array();
-  for (const auto& w : m.warnings) list.push_back(w.str());
-  return list;
+// At most this many lines go to warnings.txt: the counts by kind are complete, and a longer
+// list is read by no one (a warning on each of 10 million points made 947 MB).
+constexpr std::size_t kWarningFileLines = 10000;
+
+// The warnings as manifest.json and curves.json hold them: every one up to a few dozen;
+// beyond, the counts by kind with the first lines of each, and the file with the rest.
+// curves.json carries the count only then, so that it stays as it was for a usual session.
+void putWarnings(json& doc, const WarningSummary& s, bool alwaysCount) {
+  doc["warnings"] = s.listed;
+  if (alwaysCount || !s.complete) doc["warning_count"] = s.total;
+  if (s.complete) return;
+  json kinds = json::array();
+  for (const auto& k : s.kinds) kinds.push_back({{"kind", k.kind}, {"count", k.count}, {"first", k.first}});
+  doc["warning_kinds"] = kinds;
+  doc["warnings_file"] = "warnings.txt";
+}
+
+std::string warningsText(const Warnings& warnings) {
+  std::string text;
+  for (std::size_t i = 0; i < std::min(warnings.size(), kWarningFileLines); ++i) text += warnings[i].str() + "\n";
+  if (warnings.size() > kWarningFileLines)
+    text += fmt::format("... and {} more warnings ({} in all; manifest.json counts them by kind)\n",
+                        warnings.size() - kWarningFileLines, warnings.size());
+  return text;
+}
+
+void planWarnings(std::vector<PlannedOutput>& plan, const BodyModel& m) {
+  if (summariseWarnings(m.warnings).complete) return;
+  auto text = std::make_shared<const std::string>(warningsText(m.warnings));
+  plan.push_back({"warnings.txt",
+                  json{{"path", "warnings.txt"}, {"kind", "warnings"}, {"format", "text"}, {"warnings", m.warnings.size()},
+                       {"lines", std::min(m.warnings.size(), kWarningFileLines)}},
+                  0.0, [text](const fs::path& file) { writeTextFile(file, *text); },
+                  plainCheck([text](const fs::path& file) { detail::checkWrittenText(file, *text); })});
 }
 
 std::vector<PlannedOutput> plan(const BodyModel& m) {
   std::vector<PlannedOutput> p;
-  planGrid(p, m, m.low, "low");
-  planGrid(p, m, m.high, "high");
-  planPrint(p, m);
+  const auto validations = std::make_shared<detail::WrittenMeshValidations>();
+  planGrid(p, m, m.low, "low", validations);
+  planGrid(p, m, m.high, "high", validations);
+  planPrint(p, m, validations);
   planSolid(p, m);
+  planWarnings(p, m);
   const std::string curves = curvesJson(m);
   p.push_back({"curves.json",
                json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
-               0.0, [curves](const fs::path& file) { writeTextFile(file, curves); }});
+               0.0, [curves](const fs::path& file) { writeTextFile(file, curves); },
+               plainCheck([curves](const fs::path& file) { detail::checkWrittenText(file, curves); })});
   return p;
 }
 
@@ -154,19 +238,36 @@ json qualityJson(const BodyModel& m) {
   return q;
 }
 
-// Writes every output into `dir` on up to `threads` threads, the longest first, each thread
-// taking the next file when it is done with one. The files do not depend on the order. When
-// writes fail, the error of the first failing output in plan order is thrown.
-void writeConcurrently(const std::vector<PlannedOutput>& outputs, const fs::path& dir, int threads) {
+// Asks the disk to take the file now, so that it works while the other files are written and
+// the fsync of the commit has little left to wait for.
+void startWriteback(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;  // the commit's fsync reports what is wrong
+  ::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+  ::close(fd);
+}
+
+// Writes and checks every output in `dir` on up to `threads` threads, the longest first, each
+// thread taking the next file when it is done with one. The files do not depend on the order.
+// When writes fail, the error of the first failing output in plan order is thrown. Returns the
+// manifest entries, completed from the files as written.
+std::vector<json> writeConcurrently(const std::vector<PlannedOutput>& outputs, const fs::path& dir, int threads,
+                                    const std::function<void(const fs::path&)>& afterEachWrite) {
   std::vector<std::size_t> order(outputs.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return outputs[a].work > outputs[b].work; });
   std::vector<std::exception_ptr> failures(outputs.size());
+  std::vector<std::function<json()>> found(outputs.size());
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
     for (std::size_t k; (k = next++) < order.size();) {
+      const PlannedOutput& o = outputs[order[k]];
       try {
-        outputs[order[k]].write(dir / outputs[order[k]].path);
+        const fs::path file = dir / o.path;
+        o.write(file);
+        if (afterEachWrite) afterEachWrite(file);
+        found[order[k]] = o.verify(file);
+        startWriteback(file);
       } catch (...) {
         failures[order[k]] = std::current_exception();
       }
@@ -178,6 +279,13 @@ void writeConcurrently(const std::vector<PlannedOutput>& outputs, const fs::path
   for (auto& h : helpers) h.join();
   for (const auto& failure : failures)
     if (failure) std::rethrow_exception(failure);
+  std::vector<json> entries;
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    entries.push_back(outputs[k].entry);
+    const json fields = found[k]();
+    for (const auto& [key, value] : fields.items()) entries.back()[key] = value;
+  }
+  return entries;
 }
 
 double roundedMs(double ms) { return std::round(ms * 10) / 10; }
@@ -185,15 +293,16 @@ double roundedMs(double ms) { return std::round(ms * 10) / 10; }
 }  // namespace
 
 std::string curvesJson(const BodyModel& m) {
-  const json doc{{"body_length_mm", m.curves.bodyLengthMm}, {"curves", curveList(m.curves)}, {"warnings", warningList(m)}};
+  json doc{{"body_length_mm", m.curves.bodyLengthMm}, {"curves", curveList(m.curves)}};
+  putWarnings(doc, summariseWarnings(m.warnings), false);
   return doc.dump(2) + "\n";
 }
 
 namespace {
 
-std::string manifestText(const BodyModel& m, const std::vector<PlannedOutput>& planned, double writeMs) {
+std::string manifestText(const BodyModel& m, const std::vector<json>& entries, double writeMs) {
   json outputs = json::array();
-  for (const auto& o : planned) outputs.push_back(o.entry);
+  for (const auto& entry : entries) outputs.push_back(entry);
   json inputs = json::array();
   for (const auto& p : m.recipe.input.files) inputs.push_back(p.string());
   json timings = json::object();
@@ -210,14 +319,18 @@ std::string manifestText(const BodyModel& m, const std::vector<PlannedOutput>& p
                          {"stations_v", m.surface.stations}};
   manifest["outputs"] = outputs;
   manifest["quality"] = qualityJson(m);
-  manifest["warnings"] = warningList(m);
+  putWarnings(manifest, summariseWarnings(m.warnings), true);
   manifest["timings_ms"] = timings;
   return manifest.dump(2) + "\n";
 }
 
 }  // namespace
 
-std::string manifestJson(const BodyModel& m, double writeMs) { return manifestText(m, plan(m), writeMs); }
+std::string manifestJson(const BodyModel& m, double writeMs) {
+  std::vector<json> entries;
+  for (const auto& o : plan(m)) entries.push_back(o.entry);
+  return manifestText(m, entries, writeMs);
+}
 
 std::optional<std::vector<std::string>> earlierBuildOutput(const fs::path& folder) {
   std::ifstream in(folder / "manifest.json", std::ios::binary);
@@ -250,18 +363,23 @@ std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, c
   for (const auto& photo : {m.recipe.photos.lateral, m.recipe.photos.dorsal})
     if (photo) folderOptions.inputs.push_back(*photo);
   folderOptions.earlierOutput = earlierBuildOutput;
+  folderOptions.onCommitStep = options.onCommitStep;
   OutputFolder folder(dir, folderOptions);
   const fs::path staging = folder.staging();
+  std::vector<json> entries;
   try {
-    writeConcurrently(outputs, staging, resolveThreads(options.threads));
+    entries = writeConcurrently(outputs, staging, resolveThreads(options.threads), options.afterEachWrite);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const std::string manifest = manifestText(m, entries, ms);
+    writeTextFile(staging / "manifest.json", manifest);
+    if (options.afterEachWrite) options.afterEachWrite(staging / "manifest.json");
+    detail::checkWrittenText(staging / "manifest.json", manifest);
   } catch (const Error& e) {
     // Name the file the user asked for, not the staging folder it was being written in.
     const std::string where = e.where().file;
     if (e.kind() != ErrorKind::Io || where.rfind(staging.string(), 0) != 0) throw;
     throwIoError((dir / fs::path(where).lexically_relative(staging)).string(), e.message());
   }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  writeTextFile(staging / "manifest.json", manifestText(m, outputs, ms));
   folder.commit("manifest.json");
   std::vector<std::string> paths;
   for (const auto& o : outputs) paths.push_back(o.path);
