@@ -55,6 +55,7 @@ endif()
 
 add_subdirectory(modeler)
 add_subdirectory(importers)
+add_subdirectory(tracking)
 add_subdirectory(exporters)
 add_subdirectory(pipeline)
 add_subdirectory(simulate)

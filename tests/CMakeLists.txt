@@ -32,6 +32,7 @@ bodymodel_add_suite(test_importers importers bodymodel::importers
 bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::pipeline bodymodel::importers bodymodel::simulate
   TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json)
 bodymodel_add_suite(test_pipeline pipeline bodymodel::pipeline)
+bodymodel_add_suite(test_tracking tracking bodymodel::tracking bodymodel::pipeline bodymodel::importers)
 bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs)
 # Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).
 bodymodel_add_suite(test_realdata realdata bodymodel::importers)

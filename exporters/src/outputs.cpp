@@ -17,6 +17,8 @@
 #include "bodymodel/exporters/output_folder.hpp"
 #include "bodymodel/exporters/validation_json.hpp"
 #include "bodymodel/text_file.hpp"
+#include "bodymodel/tracking/model_from_build.hpp"
+#include "bodymodel/tracking/tracking_json.hpp"
 #include "bodymodel/version.hpp"
 
 namespace bodymodel {
@@ -89,6 +91,17 @@ void planSolid(std::vector<PlannedOutput>& plan, const BodyModel& m) {
                     kCadWork, [&m, cad](const fs::path& file) { writeIges(m.solid.solid, file, cad); }});
 }
 
+// tracking.json: the poseable model of the low grid mesh (bodymodel::tracking).
+void planTracking(std::vector<PlannedOutput>& plan, const BodyModel& m) {
+  const tracking::TrackingModel model = tracking::makeTrackingModel(m, m.low);
+  std::string text = tracking::trackingJson(model, m.recipe.specimenName());
+  json entry{{"path", "tracking.json"}, {"kind", "tracking-model"}, {"format", "json"},
+             {"grid", {model.grid.stations, model.grid.around}}, {"body_length_mm", model.lengthMm},
+             {"rigid_length_mm", model.rigidLengthMm}};
+  plan.push_back({"tracking.json", std::move(entry), 0.0,
+                  [text = std::move(text)](const fs::path& file) { writeTextFile(file, text); }});
+}
+
 json curveJson(const FairedCurve& c, bool section) {
   json j{{"name", c.name}, {"role", toString(c.role)}, {"source", c.source.str()}, {"points", c.points.size()},
          {"length_mm", c.lengthMm}, {"closure_gap_mm", c.closureGapMm}, {"fair_rms_mm", c.fairRmsMm}, {"fair_max_mm", c.fairMaxMm},
@@ -125,6 +138,7 @@ std::vector<PlannedOutput> plan(const BodyModel& m) {
   p.push_back({"curves.json",
                json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
                0.0, [curves](const fs::path& file) { writeTextFile(file, curves); }});
+  planTracking(p, m);
   return p;
 }
 

@@ -87,6 +87,39 @@ Eigen::Vector3d midlinePoint(const Geom_BSplineSurface& surface, double v) {
   return 0.5 * (eval.point(line, eval.u0()) + eval.point(line, eval.u0() + 0.5 * eval.uPeriod()));
 }
 
+std::vector<double> gridStationParameters(const Geom_BSplineSurface& surface, const GridMeshOptions& options) {
+  if (options.stations < 2)
+    throwInputError({}, fmt::format("grid mesh: stations (L) must be at least 2, got {}", options.stations));
+  return stationParameters(SurfaceEvaluator(surface), options.stations, options.spacing);
+}
+
+Eigen::Vector3d sectionCentroid(const Geom_BSplineSurface& surface, double v) {
+  constexpr int kSamples = 512;
+  const SurfaceEvaluator eval(surface);
+  const auto line = eval.isoV(v);
+  std::vector<Vec3> ring(kSamples);
+  for (int i = 0; i < kSamples; ++i) ring[static_cast<std::size_t>(i)] = eval.point(line, eval.u0() + eval.uPeriod() * i / kSamples);
+  double area2 = 0.0, cy = 0.0, cz = 0.0, length = 0.0, cx = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec3& a = ring[i];
+    const Vec3& b = ring[(i + 1) % ring.size()];
+    const double cross = a.y() * b.z() - b.y() * a.z();  // shoelace in the y-z plane
+    area2 += cross;
+    cy += (a.y() + b.y()) * cross;
+    cz += (a.z() + b.z()) * cross;
+    const double edge = (b - a).norm();
+    length += edge;
+    cx += 0.5 * (a.x() + b.x()) * edge;
+  }
+  // A pole (or a section too small to have an area) is its own centroid.
+  if (length <= 1e-12 || std::abs(area2) <= 1e-12 * length * length) {
+    Vec3 mean = Vec3::Zero();
+    for (const Vec3& p : ring) mean += p;
+    return mean / static_cast<double>(ring.size());
+  }
+  return {cx / length, cy / (3.0 * area2), cz / (3.0 * area2)};
+}
+
 double signedVolume(const Mesh& mesh) {
   double six = 0.0;
   for (const auto& f : mesh.faces) {

@@ -80,6 +80,8 @@ void validate(const Recipe& recipe) {
   check.positive("tolerances.rail_contact_mm", recipe.curves.railContactMm, "mm");
   check.positive("tolerances.surface_mm", recipe.sweep.toleranceMm, "mm");
   check.positive("tolerances.print_mm", recipe.print.maxChordMm, "mm");
+  if (!(recipe.tracking.rigidFraction > 0.0 && recipe.tracking.rigidFraction < 1.0))
+    check.fail("tracking.rigid_fraction", fmt::format("must be between 0 and 1 (exclusive), found {}", recipe.tracking.rigidFraction));
   check.grid("outputs.low", recipe.low);
   check.grid("outputs.high", recipe.high);
   if (recipe.print.targetTriangles && *recipe.print.targetTriangles < PrintMeshOptions::kMinTargetTriangles)

@@ -1,6 +1,8 @@
 #pragma once
 // Structured grid meshes of the body surface (the 15×6 tracking model, the 70×22
 // electrosensory model, or any L×A), evaluated directly on the NURBS.
+#include <vector>
+
 #include "bodymodel/mesh.hpp"
 
 class Geom_BSplineSurface;  // OpenCASCADE
@@ -37,6 +39,14 @@ Mesh makeGridMesh(const Geom_BSplineSurface& surface, const GridMeshOptions& opt
 // Midline of the surface at v: midpoint of the dorsal point S(u0, v) and the ventral point
 // S(u0 + period/2, v). Exposed for tests and the tracking model.
 Eigen::Vector3d midlinePoint(const Geom_BSplineSurface& surface, double v);
+
+// v of the L+1 stations makeGridMesh places (first: the snout pole, last: the tail pole).
+std::vector<double> gridStationParameters(const Geom_BSplineSurface& surface, const GridMeshOptions& options = {});
+
+// Centroid of the section of the surface at v (the tracking model's midline): the area
+// centroid of the iso-v curve seen along x (y, z), at the curve's arc-length mean x. At a pole,
+// the pole itself.
+Eigen::Vector3d sectionCentroid(const Geom_BSplineSurface& surface, double v);
 
 // Signed volume enclosed by a closed mesh (mm³); positive when faces are oriented outward.
 double signedVolume(const Mesh& mesh);

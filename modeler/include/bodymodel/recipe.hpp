@@ -32,6 +32,12 @@ struct PhotoOptions {
   double gridMm = 10.0;                          // spacing of the photo's grid lines, mm
 };
 
+// The poseable tracking model written as tracking.json (bodymodel::tracking).
+struct TrackingOptions {
+  double rigidFraction = 0.4;  // rigid anterior body, a fraction of the body length (0 < f < 1);
+                               // the two bends act only behind it
+};
+
 // Every file format a build can write; the one list of them.
 enum class OutputFormat { Obj, Ply, Off, Stl, StlAscii, ThreeMf, Gltf, Glb, Step, Iges };
 
@@ -59,6 +65,7 @@ struct Recipe {
   GridMeshOptions low = lowGridOptions();    // the tracking grid
   GridMeshOptions high = highGridOptions();  // the electrosensory grid
   PrintMeshOptions print;      // chord tolerance or triangle budget of the print mesh
+  TrackingOptions tracking;    // the poseable model's rigid anterior body
   OutputFormats formats = defaultOutputFormats();
 
   // Where each option was set ("tolerances.print_mm" -> recipe.toml:12:1, or "command

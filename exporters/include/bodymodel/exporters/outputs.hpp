@@ -4,6 +4,7 @@
 //   print.stl / print-ascii.stl / print.3mf   the print mesh
 //   surface.step, surface.igs  the closed solid
 //   curves.json                the faired curves, their figures and the warnings
+//   tracking.json              the poseable tracking model of the low mesh (docs/tracking.md)
 //   manifest.json              every output with its counts and validation, the fit, timings
 // Files go to a temporary sibling folder and move into place only when every file was written
 // (OutputFolder), so a failure leaves the destination as it was. The folder is the user's:
