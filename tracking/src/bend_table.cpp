@@ -104,7 +104,7 @@ BendPoint BendRow::at(double sigma) const {
   const int j = std::min(static_cast<int>(position), kSigmaSteps - 1);
   const double t = position - j;
   BendPoint p = mix(mix(lower_[j], lower_[j + 1], t), mix(upper_[j], upper_[j + 1], t), weight_);
-  const double norm = std::hypot(p.cos, p.sin);  // interpolated directions are a little short
+  const double norm = std::sqrt(p.cos * p.cos + p.sin * p.sin);  // interpolated directions are a little short
   p.cos /= norm;
   p.sin /= norm;
   if (sigma > 1.0) {

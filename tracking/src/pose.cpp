@@ -39,7 +39,7 @@ void checkScale(const Scale& s) {
 
 // What every field of one model and scale shares.
 struct PoseSetup {
-  Matrix3 scale;
+  Matrix3 scale;                   // diagonal
   double rigidMm, bendingMm;       // scaled rigid length and length of the bending part
   double axisY, axisZ;             // the bends' axis: the line through the scaled tail tip along x
   std::vector<double> sigma;       // per ring 0..L: station in the bending part, 0 at the rigid end, 1 at the tail tip
@@ -73,7 +73,7 @@ void ringMotions(const PoseSetup& s, const DofRow& d, std::vector<RingMotion>& m
   const Matrix3 global = rotation(d[3], d[4], d[5]);
   const Vector3 snout(d[0], d[1], d[2]);
   const Matrix3 rigid = global * s.scale;
-  const double amplitude = std::hypot(d[6], d[7]);
+  const double amplitude = std::sqrt(d[6] * d[6] + d[7] * d[7]);
   const double alpha = amplitude / s.bendingMm;
   if (alpha > kMaxBendFraction)
     throwInputError({}, fmt::format("pose: bends of lateral {} mm and dv {} mm move the tail tip {:.4g} mm, more than {} of the "
@@ -93,10 +93,10 @@ void ringMotions(const PoseSetup& s, const DofRow& d, std::vector<RingMotion>& m
       continue;
     }
     const BendPoint p = row.at(s.sigma[r]);
-    const Matrix3 turn = Matrix3::Identity() + p.sin * k + (1.0 - p.cos) * k2;
+    const Matrix3 turn = Matrix3::Identity() + p.sin * k + (1.0 - p.cos) * k2;  // Rodrigues: about n by θ
     const Vector3 axisRest(s.rigidMm + s.bendingMm * s.sigma[r], s.axisY, s.axisZ);
     const Vector3 axisBent(s.rigidMm + s.bendingMm * p.x, s.axisY + s.bendingMm * p.y * ey, s.axisZ + s.bendingMm * p.y * ez);
-    out.m = global * turn * s.scale;
+    out.m.noalias() = (global * turn) * s.scale.diagonal().asDiagonal();
     out.b = global * (axisBent - turn * axisRest) + snout;
   }
 }
