@@ -36,7 +36,7 @@ bodymodel_add_suite(test_tracking tracking bodymodel::tracking bodymodel::pipeli
 bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs)
 # Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).
 bodymodel_add_suite(test_realdata realdata bodymodel::importers)
-bodymodel_add_suite(test_app app bodymodel::pipeline bodymodel::importers bodymodel::exporters bodymodel::simulate nlohmann_json::nlohmann_json)
+bodymodel_add_suite(test_app app bodymodel::pipeline bodymodel::importers bodymodel::exporters bodymodel::tracking bodymodel::simulate nlohmann_json::nlohmann_json)
 
 # The installed package from a project outside this tree (tests/install/run_consumer.cmake):
 # installs this build, so it runs after the build, with the build's compiler and launcher.

@@ -17,7 +17,7 @@ void addHelpCommand(CLI::App& app) {
     if (command->empty()) return fmt::print("{}", app.help());
     for (const CLI::App* c : app.get_subcommands({}))
       if (c->get_name() == *command && c->get_name() != "help") return fmt::print("{}", c->help());
-    throwInputError({"command line", 0, 0}, fmt::format("no command '{}'; expected check, build, inspect or simulate", *command));
+    throwInputError({"command line", 0, 0}, fmt::format("no command '{}'; expected check, build, inspect, pose or simulate", *command));
   });
 }
 

@@ -10,6 +10,7 @@ void addCheckCommand(CLI::App& app);
 void addSimulateCommand(CLI::App& app);
 void addBuildCommand(CLI::App& app);
 void addInspectCommand(CLI::App& app);
+void addPoseCommand(CLI::App& app);
 // `bodymodel help [COMMAND]`: the help of the program or of one command.
 void addHelpCommand(CLI::App& app);
 

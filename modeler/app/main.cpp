@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   bodymodel::app::addSimulateCommand(app);
   bodymodel::app::addBuildCommand(app);
   bodymodel::app::addInspectCommand(app);
+  bodymodel::app::addPoseCommand(app);
   bodymodel::app::addHelpCommand(app);
   // Usage errors look like every other error: "error: ..." on stderr, exit status 2.
   app.failure_message([](const CLI::App* failed, const CLI::Error& e) {

@@ -1,0 +1,173 @@
+// `bodymodel pose TRACKING.json --dof x=..,y=..,... [--scale S | --length MM] -o POSED.obj`:
+// one pose of the tracking model (bodymodel::tracking) written as a mesh, with, when asked,
+// its electrosensory tables and its wireframe drawn over a camera image. Only arguments and
+// files live here; docs/tracking.md has the model.
+#include <fmt/format.h>
+
+#include <charconv>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bodymodel/error.hpp"
+#include "bodymodel/exporters/mesh_writers.hpp"
+#include "bodymodel/importers/mesh_reader.hpp"
+#include "bodymodel/recipe_options.hpp"
+#include "bodymodel/text_file.hpp"
+#include "bodymodel/tracking/camera.hpp"
+#include "bodymodel/tracking/electrosensory.hpp"
+#include "bodymodel/tracking/pose.hpp"
+#include "bodymodel/tracking/tracking_json.hpp"
+#include "commands.hpp"
+
+namespace bodymodel::app {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace bodymodel::tracking;
+
+struct PoseArguments {
+  std::string tracking;  // tracking.json
+  std::string dof;       // "x=1,yaw=30,lateral=5": names of dofNames(), the others 0
+  std::string scale;     // "1.1" or "length=1.1,width=1,height=0.9"
+  std::optional<double> lengthMm;
+  std::string mesh, grid;  // another grid mesh of the same body, and its LxA
+  std::string output;      // the posed mesh (format by extension)
+  std::string tables;      // folder for faces.csv and nodes.csv
+  std::string camera, overlay, overlayOutput;
+};
+
+const SourceLocation kCommandLine{"command line", 0, 0};
+
+double parseNumber(const std::string& text, const std::string& what) {
+  double v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
+    throwInputError(kCommandLine, fmt::format("{}: '{}' is not a number", what, text));
+  return v;
+}
+
+std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> items;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) items.push_back(item);
+  return items;
+}
+
+// "name=value,..." with names from `names`; each at most once.
+std::vector<std::pair<std::string, double>> parseAssignments(const std::string& text, const std::string& option,
+                                                             std::span<const std::string_view> names) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const std::string& item : splitCommas(text)) {
+    const auto eq = item.find('=');
+    const std::string name = item.substr(0, eq);
+    if (eq == std::string::npos)
+      throwInputError(kCommandLine, fmt::format("{}: '{}' is not NAME=VALUE", option, item));
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      throwInputError(kCommandLine, fmt::format("{}: no DOF or axis '{}'; expected some of {}", option, name, fmt::join(names, ", ")));
+    for (const auto& [seen, value] : out)
+      if (seen == name) throwInputError(kCommandLine, fmt::format("{}: '{}' is given twice", option, name));
+    out.emplace_back(name, parseNumber(item.substr(eq + 1), fmt::format("{} {}", option, name)));
+  }
+  return out;
+}
+
+Dof parseDof(const std::string& text) {
+  DofRow row = DofRow::Zero();
+  const auto names = dofNames();
+  for (const auto& [name, value] : parseAssignments(text, "--dof", names))
+    row[std::find(names.begin(), names.end(), name) - names.begin()] = value;
+  return dofFromRow(row);
+}
+
+Scale parseScale(const PoseArguments& a, const TrackingModel& model) {
+  if (a.lengthMm) {
+    if (!(*a.lengthMm > 0)) throwInputError(kCommandLine, fmt::format("--length must be a positive length in mm, found {}", *a.lengthMm));
+    return uniformScale(*a.lengthMm / model.lengthMm);
+  }
+  if (a.scale.empty()) return {};
+  if (a.scale.find('=') == std::string::npos) return uniformScale(parseNumber(a.scale, "--scale"));
+  static constexpr std::string_view kAxes[] = {"length", "width", "height"};
+  Scale s;
+  for (const auto& [name, value] : parseAssignments(a.scale, "--scale", kAxes))
+    (name == "length" ? s.length : name == "width" ? s.width : s.height) = value;
+  return s;
+}
+
+ProjectionMatrix parseCamera(const std::string& text) {
+  const auto items = splitCommas(text);
+  if (items.size() != 12)
+    throwInputError(kCommandLine, fmt::format("--camera: expected the 12 numbers of a 3x4 projection matrix, row by row, found {}",
+                                              items.size()));
+  ProjectionMatrix p;
+  for (int i = 0; i < 12; ++i) p(i / 4, i % 4) = parseNumber(items[static_cast<std::size_t>(i)], "--camera");
+  return p;
+}
+
+// The model to pose: tracking.json's own mesh, or another grid mesh of the same body with
+// tracking.json's rigid fraction.
+TrackingModel loadModel(const PoseArguments& a) {
+  TrackingModel model = readTrackingJson(fs::path(a.tracking));
+  if (a.mesh.empty()) return model;
+  if (a.grid.empty()) throwInputError(kCommandLine, "--mesh needs --grid LxA, the grid the mesh was made with (like 70x22)");
+  const GridMeshOptions grid = parseGridSize(a.grid, kCommandLine);
+  try {
+    return makeTrackingModel(readMesh(a.mesh), grid, model.rigidFraction);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::Input || !e.where().empty()) throw;
+    throwInputError({a.mesh, 0, 0}, e.message());
+  }
+}
+
+void runPose(const PoseArguments& a) {
+  if (!a.scale.empty() && a.lengthMm) throwInputError(kCommandLine, "give --scale or --length, not both");
+  if (!a.overlay.empty() && (a.camera.empty() || a.overlayOutput.empty()))
+    throwInputError(kCommandLine, "--overlay needs --camera (the projection matrix) and --overlay-out (the image to write)");
+  const Dof dof = parseDof(a.dof);
+  const std::optional<ProjectionMatrix> camera = a.camera.empty() ? std::nullopt : std::optional(parseCamera(a.camera));
+  const TrackingModel model = loadModel(a);
+  const Scale scale = parseScale(a, model);
+  const Mesh posed = poseMesh(model, dof, scale);
+  MeshWriteOptions options;
+  options.specimen = "bodymodel pose of " + fs::path(a.tracking).filename().string();
+  writeMesh(posed, a.output, options);
+  if (!a.tables.empty()) {
+    fs::create_directories(a.tables);
+    const ElectrosensoryTables tables = electrosensoryTables(model, posed.vertices);
+    writeTextFile(fs::path(a.tables) / "faces.csv", tableCsv(tables.faces));
+    writeTextFile(fs::path(a.tables) / "nodes.csv", tableCsv(tables.nodes));
+  }
+  if (!a.overlay.empty()) {
+    RgbImage image = readPng(a.overlay);
+    drawWireframe(image, posed, *camera);
+    writePng(image, a.overlayOutput);
+  }
+}
+
+}  // namespace
+
+void addPoseCommand(CLI::App& app) {
+  auto a = std::make_shared<PoseArguments>();
+  auto* sub = app.add_subcommand("pose", "pose the tracking model of a build by its 8 DOF and write the posed mesh");
+  sub->add_option("TRACKING", a->tracking, "tracking.json of a build")->required();
+  sub->add_option("--dof", a->dof,
+                  "the pose: x,y,z (snout, mm), yaw,pitch,roll (degrees), lateral,dv (tail tip bends, mm) as NAME=VALUE "
+                  "pairs, like x=10,yaw=30,lateral=5; unnamed DOF are 0")
+      ->required();
+  sub->add_option("--scale", a->scale, "scale before posing: S for all axes, or length=..,width=..,height=.. (default 1)");
+  sub->add_option("--length", a->lengthMm, "scale uniformly to this body length, mm (instead of --scale)");
+  sub->add_option("--mesh", a->mesh, "pose this grid mesh of the same build instead (like high-70x22.obj); needs --grid");
+  sub->add_option("--grid", a->grid, "the --mesh's grid, LxA (like 70x22)");
+  sub->add_option("-o,--output", a->output, "the posed mesh: .obj .ply .off .stl .3mf .gltf .glb")->required();
+  sub->add_option("--tables", a->tables, "write the posed mesh's electrosensory tables faces.csv and nodes.csv into this folder");
+  sub->add_option("--camera", a->camera, "3x4 projection matrix (pixels from mm), 12 numbers row by row, comma-separated");
+  sub->add_option("--overlay", a->overlay, "PNG image to draw the posed wireframe over, through --camera");
+  sub->add_option("--overlay-out", a->overlayOutput, "where the PNG with the wireframe goes");
+  sub->callback([a] { runPose(*a); });
+}
+
+}  // namespace bodymodel::app

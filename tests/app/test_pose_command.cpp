@@ -1,0 +1,102 @@
+// `bodymodel pose`: a build's tracking.json posed from the command line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/program_run.hpp"
+#include "bodymodel/importers/mesh_reader.hpp"
+#include "bodymodel/tracking/camera.hpp"
+#include "bodymodel/tracking/tracking_json.hpp"
+
+namespace bodymodel {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runProgram;
+
+class PoseCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / "bodymodel-pose-command-test";
+    fs::remove_all(dir_);
+    const auto run = runProgram("build " + (fs::path(BODYMODEL_SOURCE_DIR) / "samples/albifrons/recipe.toml").string() +
+                                " -o " + (dir_ / "build").string() + " --quiet");
+    ASSERT_EQ(run.status, 0) << run.out;
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static std::string tracking() { return (dir_ / "build" / "tracking.json").string(); }
+  static fs::path dir_;
+};
+fs::path PoseCommand::dir_;
+
+TEST_F(PoseCommand, ZeroDofWritesTheRestMesh) {
+  const auto run = runProgram("pose " + tracking() + " --dof x=0 -o " + (dir_ / "rest.obj").string());
+  ASSERT_EQ(run.status, 0) << run.out;
+  const Mesh posed = readMesh(dir_ / "rest.obj"), rest = readMesh(dir_ / "build" / "low-15x6.obj");
+  ASSERT_EQ(posed.vertices.size(), rest.vertices.size());
+  for (std::size_t i = 0; i < rest.vertices.size(); ++i) EXPECT_LT((posed.vertices[i] - rest.vertices[i]).norm(), 1e-6);
+}
+
+TEST_F(PoseCommand, LengthGivesTheBodyLengthAndDofMove) {
+  auto run = runProgram("pose " + tracking() + " --dof x=0 --length 150 -o " + (dir_ / "l150.ply").string());
+  ASSERT_EQ(run.status, 0) << run.out;
+  const Mesh m150 = readMesh(dir_ / "l150.ply");
+  EXPECT_NEAR(m150.vertices.back().x(), 150.0, 1e-4);  // the tail tip; the snout stays at the origin
+  run = runProgram("pose " + tracking() + " --dof x=5,y=-2,z=3,yaw=90 --scale 1.1 -o " + (dir_ / "yaw.obj").string());
+  ASSERT_EQ(run.status, 0) << run.out;
+  const Mesh yaw = readMesh(dir_ / "yaw.obj");
+  const tracking::TrackingModel model = tracking::readTrackingJson(fs::path(tracking()));
+  EXPECT_NEAR(yaw.vertices.back().y(), -2 + 1.1 * model.lengthMm, 1e-4);
+  EXPECT_NEAR(yaw.vertices.back().x(), 5 - 1.1 * model.tailTip.y(), 1e-4);
+}
+
+TEST_F(PoseCommand, TablesAndOverlayAreWrittenWhenAsked) {
+  tracking::RgbImage frame{200, 100, std::vector<std::uint8_t>(200 * 100 * 3, 10)};
+  tracking::writePng(frame, dir_ / "frame.png");
+  // Seen from above: 1 px per mm, the snout at column 5, row 50.
+  const std::string camera = "1,0,0,5,0,-1,0,50,0,0,0,1";
+  const auto run = runProgram("pose " + tracking() + " --dof lateral=20 -o " + (dir_ / "bent.obj").string() + " --tables " +
+                              (dir_ / "tables").string() + " --camera " + camera + " --overlay " + (dir_ / "frame.png").string() +
+                              " --overlay-out " + (dir_ / "overlay.png").string());
+  ASSERT_EQ(run.status, 0) << run.out;
+  std::ifstream faces(dir_ / "tables" / "faces.csv");
+  std::string header;
+  std::getline(faces, header);
+  EXPECT_EQ(header, "index,x_mm,y_mm,z_mm,nx,ny,nz,area_mm2,station_x_mm,angle_deg");
+  EXPECT_TRUE(fs::exists(dir_ / "tables" / "nodes.csv"));
+  const tracking::RgbImage overlay = tracking::readPng(dir_ / "overlay.png");
+  std::size_t drawn = 0;
+  for (std::size_t i = 0; i < overlay.rgb.size(); ++i) drawn += overlay.rgb[i] != 10;
+  EXPECT_GT(drawn, 500u);
+}
+
+TEST_F(PoseCommand, BadArgumentsAreErrorsThatSayWhat) {
+  const std::string out = " -o " + (dir_ / "bad.obj").string();
+  auto run = runProgram("pose " + tracking() + " --dof yaw=1,wiggle=2" + out);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.out.find("no DOF or axis 'wiggle'"), std::string::npos) << run.out;
+  run = runProgram("pose " + tracking() + " --dof yaw=abc" + out);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.out.find("'abc' is not a number"), std::string::npos) << run.out;
+  run = runProgram("pose " + tracking() + " --dof x=1 --scale 2 --length 100" + out);
+  EXPECT_EQ(run.status, 2);
+  run = runProgram("pose " + (dir_ / "build" / "curves.json").string() + " --dof x=1" + out);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.out.find("not a tracking.json"), std::string::npos) << run.out;
+  run = runProgram("pose " + tracking() + " --dof lateral=500" + out);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.out.find("bending part"), std::string::npos) << run.out;
+  EXPECT_FALSE(fs::exists(dir_ / "bad.obj"));
+}
+
+TEST_F(PoseCommand, HelpExplainsTheCommand) {
+  const auto run = runProgram("help pose");
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.out.find("--dof"), std::string::npos);
+  EXPECT_NE(run.out.find("--length"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace bodymodel
