@@ -87,7 +87,7 @@ void ringMotions(const PoseSetup& s, const DofRow& d, std::vector<RingMotion>& m
   const Matrix3 k2 = k * k;
   for (std::size_t r = 0; r < s.sigma.size(); ++r) {
     RingMotion& out = motions[r];
-    if (amplitude == 0.0 || s.sigma[r] <= 0.0) {
+    if (amplitude == 0.0 || !(s.sigma[r] > 0.0)) {
       out.m = rigid;
       out.b = snout;
       continue;
