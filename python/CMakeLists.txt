@@ -18,22 +18,25 @@ pybind11_add_module(bodymodel_python MODULE ${python_sources})
 set_target_properties(bodymodel_python PROPERTIES
   OUTPUT_NAME bodymodel
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(bodymodel_python PRIVATE bodymodel::pipeline bodymodel::exporters bodymodel::modeler
+target_link_libraries(bodymodel_python PRIVATE bodymodel::pipeline bodymodel::exporters bodymodel::tracking bodymodel::modeler
   bodymodel_warnings fmt::fmt)
 install(TARGETS bodymodel_python LIBRARY DESTINATION ${BODYMODEL_PYTHON_INSTALL_DIR})
 
 if(BODYMODEL_BUILD_TESTS)
-  # One CTest test per TestCase class of tests/test_bodymodel.py, run by the same interpreter.
-  set(test_file ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_bodymodel.py)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${test_file})
-  file(STRINGS ${test_file} test_classes REGEX "^class [A-Za-z0-9_]+\\(unittest\\.TestCase\\)")
-  foreach(line ${test_classes})
-    string(REGEX REPLACE "^class ([A-Za-z0-9_]+)\\(.*" "\\1" case "${line}")
-    add_test(NAME python.${case}
-      COMMAND ${Python3_EXECUTABLE} -m unittest -v test_bodymodel.${case}
-      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-    set_tests_properties(python.${case} PROPERTIES LABELS python TIMEOUT 600
-      ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:bodymodel_python>;PYTHONDONTWRITEBYTECODE=1")
+  # One CTest test per TestCase class of each tests/test_*.py, run by the same interpreter.
+  file(GLOB test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(test_file ${test_files})
+    get_filename_component(test_module ${test_file} NAME_WE)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${test_file})
+    file(STRINGS ${test_file} test_classes REGEX "^class [A-Za-z0-9_]+\\(unittest\\.TestCase\\)")
+    foreach(line ${test_classes})
+      string(REGEX REPLACE "^class ([A-Za-z0-9_]+)\\(.*" "\\1" case "${line}")
+      add_test(NAME python.${case}
+        COMMAND ${Python3_EXECUTABLE} -m unittest -v ${test_module}.${case}
+        WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+      set_tests_properties(python.${case} PROPERTIES LABELS python TIMEOUT 600
+        ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:bodymodel_python>;PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
   endforeach()
 
   # The installed module, imported from a fresh prefix (tests/run_install_import.cmake).

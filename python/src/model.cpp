@@ -17,6 +17,8 @@
 
 #include "bodymodel/exporters/outputs.hpp"
 #include "bodymodel/recipe_options.hpp"
+#include "bodymodel/tracking/model_from_build.hpp"
+#include "tracking.hpp"
 
 namespace bodymodel::python {
 namespace {
@@ -116,6 +118,11 @@ class PyModel {
   const PyMesh& high() const { return high_; }
   const PyMesh& print() const { return print_; }
   const PySurface& surface() const { return surface_; }
+  const GridMeshResult& grid(const std::string& mesh) const {
+    if (mesh == "low") return model_->low;
+    if (mesh == "high") return model_->high;
+    throw py::value_error(fmt::format("mesh must be 'low' or 'high', found '{}'", mesh));
+  }
 
   py::object manifest() const { return py::module_::import("json").attr("loads")(manifestJson(*model_)); }
 
@@ -226,6 +233,21 @@ void bindModel(py::module_& module) {
            "Returns the paths written, relative to folder, manifest.json last. threads: as for build() (None: the\n"
            "build's).\n"
            "The GIL is released while writing.")
+      .def(
+          "tracking_model",
+          [](const PyModel& m, const std::string& mesh) { return tracking::makeTrackingModel(m.model(), m.grid(mesh)); },
+          py::arg("mesh") = "low",
+          "tracking_model(mesh='low') -> TrackingModel\n\n"
+          "The poseable tracking model of the low or high grid mesh (what tracking.json holds for the low one).")
+      .def(
+          "pose",
+          [](const PyModel& m, const py::object& dof, const std::string& mesh, const py::object& scale, const py::object& lengthMm) {
+            return poseArray(tracking::makeTrackingModel(m.model(), m.grid(mesh)), dof, scale, lengthMm);
+          },
+          py::arg("dof"), py::arg("mesh") = "low", py::arg("scale") = py::none(), py::arg("length_mm") = py::none(),
+          "pose(dof, mesh='low', scale=None, length_mm=None) -> vertices\n\n"
+          "The low or high grid mesh posed: dof (8,) gives (N, 3), (F, 8) gives (F, N, 3) vertices; see\n"
+          "TrackingModel.pose.")
       .def("__repr__", [](const PyModel& m) {
         const BodyModel& b = m.model();
         return fmt::format("<bodymodel.Model '{}': body {:.1f} mm, low {}x{}, high {}x{}, print {} triangles>",

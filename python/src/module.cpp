@@ -17,6 +17,7 @@ PYBIND11_MODULE(bodymodel, module) {
   pybind11::options options;
   options.disable_function_signatures();
   bp::bindErrors(module);
+  bp::bindTracking(module);
   bp::bindModel(module);
   bp::bindBuild(module);
 }
