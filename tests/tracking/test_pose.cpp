@@ -140,9 +140,9 @@ void checkBend(const TrackingModel& m, double lateral, double dv) {
     if (m.rest.vertices[i].x() < m.rigidLengthMm) ++rigidRings;
   }
   EXPECT_GT(rigidRings, 0);
-  // Every node well forward of the rigid length (its ring cannot reach behind it) is unmoved.
+  // Every node forward of the rigid length is unmoved (on the sample no ring straddles it).
   for (std::size_t i = 0; i < posed.size(); ++i)
-    if (m.rest.vertices[i].x() < m.rigidLengthMm - 2.0) {
+    if (m.rest.vertices[i].x() < m.rigidLengthMm) {
       EXPECT_LT((posed[i] - m.rest.vertices[i]).norm(), 1e-9) << i;
     }
   // Midline length within 0.5 %; rings stay perpendicular to it within 1°.
