@@ -1,5 +1,6 @@
 // `bodymodel pose`: a build's tracking.json posed from the command line.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -19,7 +20,8 @@ using test::runProgram;
 class PoseCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / "bodymodel-pose-command-test";
+    // One folder per process: CTest runs each test in a process of its own, side by side.
+    dir_ = fs::temp_directory_path() / ("bodymodel-pose-command-test-" + std::to_string(getpid()));
     fs::remove_all(dir_);
     const auto run = runProgram("build " + (fs::path(BODYMODEL_SOURCE_DIR) / "samples/albifrons/recipe.toml").string() +
                                 " -o " + (dir_ / "build").string() + " --quiet");
