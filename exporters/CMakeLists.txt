@@ -4,8 +4,7 @@ add_library(bodymodel_exporters STATIC ${exporter_sources})
 add_library(bodymodel::exporters ALIAS bodymodel_exporters)
 target_include_directories(bodymodel_exporters PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(bodymodel_exporters
-  PUBLIC bodymodel::modeler nlohmann_json::nlohmann_json
-  PRIVATE bodymodel::tracking
+  PUBLIC bodymodel::modeler bodymodel::tracking nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> TKXSBase TKSTEP TKIGES TKSTEPBase TKSTEPAttr TKSTEP209
           assimp::assimp OpenMeshCore CGAL::CGAL ZLIB::ZLIB)
 bodymodel_install_library(bodymodel_exporters)

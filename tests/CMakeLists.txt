@@ -29,7 +29,7 @@ bodymodel_add_suite(test_modeler modeler bodymodel::modeler bodymodel::simulate
   TKernel CGAL::CGAL)
 bodymodel_add_suite(test_importers importers bodymodel::importers
   TKXSBase TKSTEP TKIGES TKSTEPBase TKXDESTEP TKXDEIGES)
-bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::pipeline bodymodel::importers bodymodel::simulate
+bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::tracking bodymodel::pipeline bodymodel::importers bodymodel::simulate
   TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json)
 bodymodel_add_suite(test_pipeline pipeline bodymodel::pipeline)
 bodymodel_add_suite(test_tracking tracking bodymodel::tracking bodymodel::pipeline bodymodel::importers)

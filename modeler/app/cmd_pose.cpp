@@ -1,7 +1,8 @@
 // `bodymodel pose TRACKING.json --dof x=..,y=..,... [--scale S | --length MM] -o POSED.obj`:
 // one pose of the tracking model (bodymodel::tracking) written as a mesh, with, when asked,
 // its electrosensory tables and its wireframe drawn over a camera image. Only arguments and
-// files live here; docs/tracking.md has the model.
+// files live here; docs/tracking.md has the model. The outputs of a whole sequence of fields
+// come from writePoseSequence (bodymodel/exporters/pose_sequence_writers.hpp) on dense DOF.
 #include <fmt/format.h>
 
 #include <charconv>
