@@ -149,7 +149,7 @@ void bindBuild(py::module_& module) {
              "options: any recipe option by its short name, overriding the recipe (docs/recipe.md):\n"
              "    units='in', up='+z', snout='rail-start', specimen='...', lateral='photo.png', grid_mm=10.0,\n"
              "    digitizer_mm=0.2, rail_contact_mm=1.0, surface_mm=0.05, print_mm=0.0042, maintain_height=True,\n"
-             "    low='15x6', high='70x22', print_triangles=100000, formats=['stl', 'step'], files=[...].\n"
+             "    low='15x6', high='70x22', rigid_fraction=0.4, print_triangles=100000, formats=['stl', 'step'], files=[...].\n"
              "    Numbers take float or int, counts int, flags bool, text str, lists a list of str.\n"
              "threads: worker threads, 0 (default) = every core.\n"
              "strict: a tolerance not met is an error (bodymodel.Error) instead of a warning in Model.warnings.\n\n"

@@ -2,6 +2,9 @@
 // docs/recipe.md says the same; validate() checks a recipe the same way whatever made it.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
@@ -135,4 +138,9 @@ TEST(RecipeValidate, LimitsAreTheStagesAndNameTheOrigin) {
   units.input.units = "furlongs";
   EXPECT_NE(errorOf(units).find("unknown unit 'furlongs'"), std::string::npos);
   EXPECT_NE(errorOf(Recipe{}).find("names no digitizer file"), std::string::npos);
+  for (double fraction : {0.0, 1.0, -0.2, std::nan("")}) {
+    Recipe rigid = withFile();
+    setRecipeOptionText(rigid, *findRecipeOption("--rigid-fraction"), fmt::format("{}", fraction), {"command line", 0, 0});
+    EXPECT_NE(errorOf(rigid).find("'--rigid-fraction' must be between 0 and 1 (exclusive)"), std::string::npos) << errorOf(rigid);
+  }
 }
