@@ -109,6 +109,7 @@ class PoseErrors(unittest.TestCase):
             bodymodel.pose(self.tracking_json, dof)
         self.assertEqual(caught.exception.kind, "input")
         self.assertIn("pitch", str(caught.exception))
+        self.assertIn("row 1 of the DOF", str(caught.exception))
         with self.assertRaises(bodymodel.Error) as caught:
             self.model.pose([0, 0, 0, 0, 0, 0, 500, 0])
         self.assertIn("bending part", str(caught.exception))

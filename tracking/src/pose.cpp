@@ -200,7 +200,11 @@ void poseFields(const TrackingModel& model, const Eigen::Ref<const DofMatrix>& d
   const PoseSetup s = setup(model, scale);
   std::vector<RingMotion> motions(s.sigma.size());
   for (Eigen::Index f = 0; f < dof.rows(); ++f) {
-    ringMotions(s, dof.row(f), motions);
+    try {
+      ringMotions(s, dof.row(f), motions);
+    } catch (const Error& e) {
+      throwInputError({}, fmt::format("row {} of the DOF (from 0): {}", f, e.message()));
+    }
     poseInto(model, s, motions, out.data() + static_cast<std::size_t>(f) * stride);
   }
 }

@@ -12,8 +12,6 @@
 //                +x toward +y, pitch turns +z toward +x, roll turns +y toward +z);
 //   4. translation of the snout to (x, y, z).
 #include <Eigen/Core>
-#include <array>
-#include <cstdint>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -83,7 +81,7 @@ std::vector<Eigen::Vector3d> poseVertices(const TrackingModel& model, const Dof&
 Mesh poseMesh(const TrackingModel& model, const Dof& dof, const Scale& scale = {});
 
 // Many fields at once: `out` receives F × N × 3 doubles (field, node, x/y/z), F = dof.rows().
-// The same numbers as poseVertices for every field.
+// The same numbers as poseVertices for every field; an error names the row (from 0).
 void poseFields(const TrackingModel& model, const Eigen::Ref<const DofMatrix>& dof, const Scale& scale, std::span<double> out);
 std::vector<double> poseFields(const TrackingModel& model, const Eigen::Ref<const DofMatrix>& dof, const Scale& scale = {});
 
