@@ -133,20 +133,24 @@ void runPose(const PoseArguments& a) {
   const TrackingModel model = loadModel(a);
   const Scale scale = parseScale(a, model);
   const Mesh posed = poseMesh(model, dof, scale);
+  // Everything that can fail on input is done before the first file is written.
+  std::optional<RgbImage> image;
+  if (!a.overlay.empty()) {
+    image = readPng(a.overlay);
+    drawWireframe(*image, posed, *camera);
+  }
   MeshWriteOptions options;
   options.specimen = "bodymodel pose of " + fs::path(a.tracking).filename().string();
   writeMesh(posed, a.output, options);
   if (!a.tables.empty()) {
-    fs::create_directories(a.tables);
+    std::error_code ec;
+    fs::create_directories(a.tables, ec);
+    if (ec) throwIoError(a.tables, "cannot create the folder for the tables: " + ec.message());
     const ElectrosensoryTables tables = electrosensoryTables(model, posed.vertices);
     writeTextFile(fs::path(a.tables) / "faces.csv", tableCsv(tables.faces));
     writeTextFile(fs::path(a.tables) / "nodes.csv", tableCsv(tables.nodes));
   }
-  if (!a.overlay.empty()) {
-    RgbImage image = readPng(a.overlay);
-    drawWireframe(image, posed, *camera);
-    writePng(image, a.overlayOutput);
-  }
+  if (image) writePng(*image, a.overlayOutput);
 }
 
 }  // namespace

@@ -90,7 +90,14 @@ TEST_F(PoseCommand, BadArgumentsAreErrorsThatSayWhat) {
   run = runProgram("pose " + tracking() + " --dof lateral=500" + out);
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.out.find("bending part"), std::string::npos) << run.out;
-  EXPECT_FALSE(fs::exists(dir_ / "bad.obj"));
+  run = runProgram("pose " + tracking() + " --dof x=1 --camera 1,0,0,0,0,1,0,0,0,0,0,1 --overlay " +
+                   (dir_ / "missing.png").string() + " --overlay-out " + (dir_ / "o.png").string() + out);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.out.find("missing.png"), std::string::npos) << run.out;
+  run = runProgram("pose " + tracking() + " --dof x=1 --camera 1,2,3 --overlay a.png --overlay-out b.png" + out);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.out.find("12 numbers"), std::string::npos) << run.out;
+  EXPECT_FALSE(fs::exists(dir_ / "bad.obj"));  // an error writes nothing
 }
 
 TEST_F(PoseCommand, HelpExplainsTheCommand) {
