@@ -254,6 +254,11 @@ TEST(Pose, TheMidlineIsTheSectionCentroidsAndStationsIncrease) {
   const TrackingModel fromRings = makeTrackingModel(m.rest, m.grid);
   for (std::size_t k = 1; k + 1 < m.midline.size(); ++k) EXPECT_LT((fromRings.midline[k] - m.midline[k]).norm(), 1.5) << k;
   EXPECT_DOUBLE_EQ(m.rigidLengthMm, 0.4 * m.lengthMm);
+  // With 22 nodes around, the ring polygon's centroid is the section's within 0.05 mm (y, z).
+  const TrackingModel& h = highModel();
+  const TrackingModel highRings = makeTrackingModel(h.rest, h.grid);
+  for (std::size_t k = 1; k + 1 < h.midline.size(); ++k)
+    EXPECT_LT((highRings.midline[k] - h.midline[k]).tail<2>().norm(), 0.05) << k;
 }
 
 }  // namespace
