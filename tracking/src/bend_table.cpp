@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <atomic>
+#include <mutex>
 #include <vector>
 
 #include "bodymodel/tracking/pose.hpp"
@@ -72,16 +74,32 @@ void fillRow(double alpha, BendPoint* row) {
   }
 }
 
-struct BendTable {
-  std::vector<BendPoint> points;  // (kAlphaSteps + 1) rows of (kSigmaSteps + 1)
-  BendTable() : points(static_cast<std::size_t>(kAlphaSteps + 1) * (kSigmaSteps + 1)) {
-    for (int a = 0; a <= kAlphaSteps; ++a)
-      fillRow(kMaxBendFraction * a / kAlphaSteps, points.data() + static_cast<std::size_t>(a) * (kSigmaSteps + 1));
+// Rows are filled when first asked for (each costs some 60 µs), so that one pose does not pay
+// for the whole table; after that a row costs one atomic load.
+class BendTable {
+ public:
+  BendTable() : points_(static_cast<std::size_t>(kAlphaSteps + 1) * (kSigmaSteps + 1)), filled_(kAlphaSteps + 1) {}
+  const BendPoint* row(int a) {
+    BendPoint* start = points_.data() + static_cast<std::size_t>(a) * (kSigmaSteps + 1);
+    std::atomic<bool>& filled = filled_[static_cast<std::size_t>(a)];
+    if (!filled.load(std::memory_order_acquire)) {
+      const std::lock_guard lock(mutex_);
+      if (!filled.load(std::memory_order_relaxed)) {
+        fillRow(kMaxBendFraction * a / kAlphaSteps, start);
+        filled.store(true, std::memory_order_release);
+      }
+    }
+    return start;
   }
+
+ private:
+  std::vector<BendPoint> points_;  // (kAlphaSteps + 1) rows of (kSigmaSteps + 1)
+  std::vector<std::atomic<bool>> filled_;
+  std::mutex mutex_;
 };
 
-const BendTable& table() {
-  static const BendTable t;
+BendTable& table() {
+  static BendTable t;
   return t;
 }
 
@@ -94,9 +112,7 @@ BendPoint mix(const BendPoint& a, const BendPoint& b, double t) {
 BendRow bendRow(double alpha) {
   const double position = std::clamp(alpha / kMaxBendFraction, 0.0, 1.0) * kAlphaSteps;
   const int a = std::min(static_cast<int>(position), kAlphaSteps - 1);
-  const BendPoint* base = table().points.data();
-  return {base + static_cast<std::size_t>(a) * (kSigmaSteps + 1), base + static_cast<std::size_t>(a + 1) * (kSigmaSteps + 1),
-          position - a};
+  return {table().row(a), table().row(a + 1), position - a};
 }
 
 BendPoint BendRow::at(double sigma) const {

@@ -85,6 +85,16 @@ void ringMotions(const PoseSetup& s, const DofRow& d, std::vector<RingMotion>& m
   Matrix3 k;  // [n]× with n = (0, −ez, ey)
   k << 0, -ey, -ez, ey, 0, 0, ez, 0, 0;
   const Matrix3 k2 = k * k;
+  // A ring turned by θ: T = I + sin θ·K + (1 − cos θ)·K² (Rodrigues), so its motion
+  //   M = G T S,  b = t + G (B − T A)
+  // (G the rotation, S the scale, A and B its axis point before and after the bend) is a sum of
+  // terms that are the same for every ring of the field, weighted by the ring's sin θ, cos θ and
+  // bent axis point: they are made once here.
+  const Matrix3 gk = global * k, gk2 = global * k2;
+  const Matrix3 gks = gk * s.scale, gk2s = gk2 * s.scale;
+  const Vector3 p0(s.rigidMm, s.axisY, s.axisZ);  // where the axis leaves the rigid body
+  const Vector3 gx = global.col(0), ge = global * Vector3(0, ey, ez);
+  const Vector3 gkp0 = gk * p0, gk2p0 = gk2 * p0, gkx = gk.col(0), gk2x = gk2.col(0);
   for (std::size_t r = 0; r < s.sigma.size(); ++r) {
     RingMotion& out = motions[r];
     if (amplitude == 0.0 || !(s.sigma[r] > 0.0)) {
@@ -93,11 +103,13 @@ void ringMotions(const PoseSetup& s, const DofRow& d, std::vector<RingMotion>& m
       continue;
     }
     const BendPoint p = row.at(s.sigma[r]);
-    const Matrix3 turn = Matrix3::Identity() + p.sin * k + (1.0 - p.cos) * k2;  // Rodrigues: about n by θ
-    const Vector3 axisRest(s.rigidMm + s.bendingMm * s.sigma[r], s.axisY, s.axisZ);
-    const Vector3 axisBent(s.rigidMm + s.bendingMm * p.x, s.axisY + s.bendingMm * p.y * ey, s.axisZ + s.bendingMm * p.y * ez);
-    out.m.noalias() = (global * turn) * s.scale.diagonal().asDiagonal();
-    out.b = global * (axisBent - turn * axisRest) + snout;
+    const double versine = 1.0 - p.cos;
+    out.m = rigid + p.sin * gks + versine * gk2s;
+    // B = p0 + ℓ·X·x + ℓ·Y·e and A = p0 + ℓ·σ·x, so G(B − T A) = ℓX·Gx + ℓY·Ge − sinθ·GK p0
+    // − (1 − cos θ)·GK² p0 − ℓσ·(Gx + sinθ·GK x + (1 − cos θ)·GK² x).
+    const double along = s.bendingMm * s.sigma[r];
+    out.b = snout + (s.bendingMm * p.x - along) * gx + (s.bendingMm * p.y) * ge - p.sin * gkp0 - versine * gk2p0 -
+            along * (p.sin * gkx + versine * gk2x);
   }
 }
 
