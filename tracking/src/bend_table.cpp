@@ -74,7 +74,7 @@ void fillRow(double alpha, BendPoint* row) {
   }
 }
 
-// Rows are filled when first asked for (each costs some 60 µs), so that one pose does not pay
+// Rows are filled when first asked for, so that one pose does not pay
 // for the whole table; after that a row costs one atomic load.
 class BendTable {
  public:
