@@ -55,10 +55,10 @@ endif()
 
 add_subdirectory(modeler)
 add_subdirectory(importers)
+add_subdirectory(tracking)
 add_subdirectory(exporters)
 add_subdirectory(pipeline)
 add_subdirectory(simulate)
-add_subdirectory(tracking)
 add_subdirectory(modeler/app)
 bodymodel_install_package()
 

@@ -29,14 +29,14 @@ bodymodel_add_suite(test_modeler modeler bodymodel::modeler bodymodel::simulate
   TKernel CGAL::CGAL)
 bodymodel_add_suite(test_importers importers bodymodel::importers
   TKXSBase TKSTEP TKIGES TKSTEPBase TKXDESTEP TKXDEIGES)
-bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::pipeline bodymodel::importers bodymodel::simulate
+bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::tracking bodymodel::pipeline bodymodel::importers bodymodel::simulate
   TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json)
 bodymodel_add_suite(test_pipeline pipeline bodymodel::pipeline)
+bodymodel_add_suite(test_tracking tracking bodymodel::tracking bodymodel::pipeline bodymodel::importers nlohmann_json::nlohmann_json)
 bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs)
-bodymodel_add_suite(test_tracking tracking bodymodel::tracking nlohmann_json::nlohmann_json)
 # Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).
 bodymodel_add_suite(test_realdata realdata bodymodel::importers bodymodel::pipeline bodymodel::exporters bodymodel::simulate CGAL::CGAL)
-bodymodel_add_suite(test_app app bodymodel::pipeline bodymodel::importers bodymodel::exporters bodymodel::simulate nlohmann_json::nlohmann_json)
+bodymodel_add_suite(test_app app bodymodel::pipeline bodymodel::importers bodymodel::exporters bodymodel::tracking bodymodel::simulate nlohmann_json::nlohmann_json)
 
 # The installed package from a project outside this tree (tests/install/run_consumer.cmake):
 # installs this build, so it runs after the build, with the build's compiler and launcher.
