@@ -31,6 +31,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 include(cmake/BodymodelOpenCascade.cmake)  # bodymodel::opencascade_headers: OCC's include path
 
 # Install rules and the CMake package (docs/install.md); the generated version header.
@@ -57,6 +58,7 @@ add_subdirectory(modeler)
 add_subdirectory(importers)
 add_subdirectory(exporters)
 add_subdirectory(pipeline)
+add_subdirectory(photo)
 add_subdirectory(simulate)
 add_subdirectory(modeler/app)
 bodymodel_install_package()

@@ -32,7 +32,9 @@ bodymodel_add_suite(test_importers importers bodymodel::importers
 bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::pipeline bodymodel::importers bodymodel::simulate
   TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json)
 bodymodel_add_suite(test_pipeline pipeline bodymodel::pipeline)
-bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs)
+bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)
+# Reading, calibrating and segmenting the simulator's photos.
+bodymodel_add_suite(test_photo photo bodymodel::photo bodymodel::simulate opencv_core opencv_imgproc opencv_imgcodecs fmt::fmt)
 # Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).
 bodymodel_add_suite(test_realdata realdata bodymodel::importers)
 bodymodel_add_suite(test_app app bodymodel::pipeline bodymodel::importers bodymodel::exporters bodymodel::simulate nlohmann_json::nlohmann_json)

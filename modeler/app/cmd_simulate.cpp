@@ -87,15 +87,20 @@ void runSimulate(const SimulateArgs& args) {
   if (!args.noPhoto) {
     PhotoRenderOptions photoOptions;
     photoOptions.seed = options.seed;
-    const LateralPhoto photo = renderLateralPhoto(body.lateralOutline(), photoOptions);
+    const LateralPhoto photo = renderLateralPhoto(body, photoOptions);
     PhotoTruth t;
     t.width = photo.width;
     t.height = photo.height;
+    t.channels = photo.channels;
+    t.bitDepth = photo.bitDepth;
     t.pxPerMm = photoOptions.pxPerMm;
     t.gridMm = photoOptions.gridMm;
     t.bodyToGrid = photo.bodyToGrid;
     t.gridToPixel = photo.gridToPixel;
     t.bodyToPixel = photo.bodyToPixel;
+    t.lens = photo.lens;
+    const std::vector<Eigen::Vector2d> outline = body.lateralOutline(200);  // enough for a check; keeps truth.json small
+    for (const auto& p : outline) t.outlinePx.push_back(photo.bodyToImage(p));
     writePng(photo, dir / t.file);
     photoTruth = t;
   }

@@ -1,17 +1,17 @@
 #include "bodymodel/simulate/photo_render.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
-#include <png.h>
-#include <zlib.h>
 
+#include <Eigen/LU>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "bodymodel/error.hpp"
-#include "bodymodel/text_file.hpp"
 #include "bodymodel/simulate/random.hpp"
+#include "fish_appearance.hpp"
 
 namespace bodymodel {
 namespace {
@@ -23,6 +23,31 @@ Eigen::Matrix3d toEigen(const cv::Mat& m) {
     for (int c = 0; c < 3; ++c) out(r, c) = m.at<double>(r, c);
   return out / out(2, 2);
 }
+
+double smoothstep(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+void validate(const PhotoRenderOptions& o) {
+  const bool ok = o.pxPerMm > 0.0 && o.gridMm > 0.0 && o.gridLineMm > 0.0 && o.gridWidthMm > 0.0 && o.gridHeightMm > 0.0 &&
+                  o.supersample >= 1 && o.supersample <= 8 && std::abs(o.radialK1) < 0.2 && o.edgeOpacity > 0.0 &&
+                  o.edgeOpacity <= 1.0 && o.edgeRampMm > 0.0 && o.shadowStrength >= 0.0 && o.shadowStrength < 1.0 &&
+                  o.palePatches >= 0 && o.blurSigmaPx >= 0.0 && o.noiseSigma >= 0.0 && o.shotNoise >= 0.0;
+  if (!ok)
+    throwInputError({}, "photo options: scale, grid, line width and edge ramp must be positive, supersample 1..8, "
+                        "|k1| < 0.2, edge opacity in (0, 1], shadow strength in [0, 1), no negative noise or blur");
+  if (o.bitDepth != 8 && o.bitDepth != 16) throwInputError({}, "photo options: bit depth must be 8 or 16");
+}
+
+// Per-channel tints of paper, grid lines and fish (grey: all 1).
+struct Tints {
+  std::array<double, 3> paper{1, 1, 1}, line{1, 1, 1}, fish{1, 1, 1};
+};
+Tints tints(bool colour) {
+  if (!colour) return {};
+  return {{1.0, 0.97, 0.90}, {0.80, 0.90, 1.15}, {1.12, 0.96, 0.80}};
+}
 }  // namespace
 
 Eigen::Vector2d applyHomography(const Eigen::Matrix3d& h, const Eigen::Vector2d& p) {
@@ -30,12 +55,23 @@ Eigen::Vector2d applyHomography(const Eigen::Matrix3d& h, const Eigen::Vector2d&
   return q.head<2>() / q.z();
 }
 
-LateralPhoto renderLateralPhoto(const std::vector<Eigen::Vector2d>& outline, const PhotoRenderOptions& o) {
-  if (outline.size() < 3) throwGeometryError("the photo silhouette needs at least 3 outline points");
-  if (!(o.pxPerMm > 0.0) || !(o.gridMm > 0.0) || o.supersample < 1 || o.supersample > 8 || !(o.gridWidthMm > 0.0) ||
-      !(o.gridHeightMm > 0.0))
-    throwInputError({}, "photo options: scale, grid and supersampling must be positive (supersample 1..8)");
+Eigen::Vector2d LateralPhoto::bodyToImage(const Eigen::Vector2d& body) const {
+  return lens.distort(applyHomography(bodyToPixel, body));
+}
+Eigen::Vector2d LateralPhoto::gridToImage(const Eigen::Vector2d& grid) const {
+  return lens.distort(applyHomography(gridToPixel, grid));
+}
+double LateralPhoto::grey(int column, int row) const {
+  const std::size_t at = (static_cast<std::size_t>(row) * width + column) * channels;
+  double sum = 0.0;
+  for (int k = 0; k < channels; ++k) sum += samples[at + k];
+  return sum / channels / (bitDepth == 16 ? 65535.0 : 255.0);
+}
+
+LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOptions& o) {
+  validate(o);
   SimRandom rng(mixSeed(o.seed, 7001));
+  const std::vector<Eigen::Vector2d> outline = body.lateralOutline();
 
   // Body → grid: centre the silhouette's bounding box on the grid, then tilt and shift it.
   Eigen::Vector2d lo = outline.front(), hi = outline.front();
@@ -68,88 +104,112 @@ LateralPhoto renderLateralPhoto(const std::vector<Eigen::Vector2d>& outline, con
   LateralPhoto photo;
   photo.width = width;
   photo.height = height;
+  photo.channels = o.colour ? 3 : 1;
+  photo.bitDepth = o.bitDepth;
   photo.bodyToGrid = bodyToGrid;
   photo.gridToPixel = toEigen(cv::getPerspectiveTransform(gridCorners, pixelCorners));
   photo.bodyToPixel = photo.gridToPixel * photo.bodyToGrid;
+  photo.lens = RadialDistortion::centred(o.radialK1, width, height);
+  photo.outlinePx.reserve(outline.size());
+  for (const auto& p : outline) photo.outlinePx.push_back(photo.bodyToImage(p));
 
-  // Reflectance, supersampled: paper, grid lines, then the fish on top.
+  // Coverage of the fish and of the grid lines, drawn supersampled, then area-averaged.
   const int S = o.supersample;
-  cv::Mat canvas(height * S, width * S, CV_8UC1, cv::Scalar(o.paperLevel));
   auto toSuper = [&](const Eigen::Vector2d& pixel) {  // pixel centres stay centred in their S×S block
     const double fixedPoint = 1 << kShiftBits;
     return cv::Point(static_cast<int>(std::lround((S * (pixel.x() + 0.5) - 0.5) * fixedPoint)),
                      static_cast<int>(std::lround((S * (pixel.y() + 0.5) - 0.5) * fixedPoint)));
   };
+  auto coverage = [&](const cv::Mat& super) {
+    cv::Mat out;
+    cv::resize(super, out, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+    out.convertTo(out, CV_64F, 1.0 / 255.0);
+    return out;
+  };
+  cv::Mat lineSuper(height * S, width * S, CV_8UC1, cv::Scalar(0));
   const int lineThickness = std::max(1, static_cast<int>(std::lround(o.gridLineMm * o.pxPerMm * S)));
-  auto gridLine = [&](Eigen::Vector2d a, Eigen::Vector2d b) {
-    cv::line(canvas, toSuper(applyHomography(photo.gridToPixel, a)), toSuper(applyHomography(photo.gridToPixel, b)),
-             cv::Scalar(o.gridLevel), lineThickness, cv::LINE_8, kShiftBits);
+  auto gridLine = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {  // a polyline: the lens bends it
+    const int steps = std::max(2, static_cast<int>(std::ceil((b - a).norm() / 1.0)));
+    std::vector<cv::Point> points;
+    for (int i = 0; i <= steps; ++i) points.push_back(toSuper(photo.gridToImage(a + (b - a) * (double(i) / steps))));
+    cv::polylines(lineSuper, points, false, cv::Scalar(255), lineThickness, cv::LINE_8, kShiftBits);
   };
   for (double gx = 0.0; gx <= o.gridWidthMm + 1e-9; gx += o.gridMm) gridLine({gx, 0.0}, {gx, o.gridHeightMm});
   for (double gz = 0.0; gz <= o.gridHeightMm + 1e-9; gz += o.gridMm) gridLine({0.0, gz}, {o.gridWidthMm, gz});
+  const cv::Mat lines = coverage(lineSuper);
+  lineSuper.release();
+  cv::Mat fishSuper(height * S, width * S, CV_8UC1, cv::Scalar(0));
   std::vector<cv::Point> polygon;
-  polygon.reserve(outline.size());
-  for (const auto& p : outline) polygon.push_back(toSuper(applyHomography(photo.bodyToPixel, p)));
+  for (const auto& p : photo.outlinePx) polygon.push_back(toSuper(p));
   const cv::Point* polygons[1] = {polygon.data()};
   const int counts[1] = {static_cast<int>(polygon.size())};
-  cv::fillPoly(canvas, polygons, counts, 1, cv::Scalar(o.fishLevel), cv::LINE_8, kShiftBits);
+  cv::fillPoly(fishSuper, polygons, counts, 1, cv::Scalar(255), cv::LINE_8, kShiftBits);
+  const cv::Mat fish = coverage(fishSuper);
+  fishSuper.release();
 
-  // Camera: area-average to pixels, blur, uneven light, noise.
-  cv::Mat image;
-  cv::resize(canvas, image, cv::Size(width, height), 0, 0, cv::INTER_AREA);
-  image.convertTo(image, CV_64F);
+  // The shadow (the fish shifted down-right, soft) and the rim's opacity ramp.
+  const double shadowPx = o.shadowOffsetMm * o.pxPerMm;
+  cv::Mat shadow;
+  const cv::Mat shiftBy = (cv::Mat_<double>(2, 3) << 1, 0, 0.6 * shadowPx, 0, 1, 0.8 * shadowPx);
+  cv::warpAffine(fish, shadow, shiftBy, fish.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  if (shadowPx > 0.0) cv::GaussianBlur(shadow, shadow, cv::Size(0, 0), 0.7 * shadowPx);
+  cv::Mat inside, depthPx;
+  cv::compare(fish, 0.5, inside, cv::CMP_GT);
+  cv::distanceTransform(inside, depthPx, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+
+  // Reflectance per channel: paper and lines, shadowed, under the fish with its rim's opacity.
+  const Tints tint = tints(o.colour);
+  const detail::FishAppearance look(body, o, mixSeed(o.seed, 7003));
+  const Eigen::Matrix3d pixelToBody = photo.bodyToPixel.inverse();
+  const int C = photo.channels;
+  cv::Mat image(height, width, C == 3 ? CV_64FC3 : CV_64FC1);
+  const double rampPx = o.edgeRampMm * o.pxPerMm;
+  for (int r = 0; r < height; ++r) {
+    for (int c = 0; c < width; ++c) {
+      const double lineCover = lines.at<double>(r, c), fishCover = fish.at<double>(r, c);
+      const double shade = 1.0 - o.shadowStrength * shadow.at<double>(r, c);
+      double fishLevel = 0.0, glint = 0.0, alpha = 0.0;
+      if (fishCover > 0.0) {
+        const Eigen::Vector2d b = applyHomography(pixelToBody, photo.lens.undistort(Eigen::Vector2d(c, r)));
+        fishLevel = look.level(b.x(), b.y());
+        glint = look.highlight(b.x(), b.y());
+        alpha = fishCover * (o.edgeOpacity + (1.0 - o.edgeOpacity) * smoothstep(depthPx.at<float>(r, c) / rampPx));
+      }
+      double* out = image.ptr<double>(r) + static_cast<std::ptrdiff_t>(c) * C;
+      for (int k = 0; k < C; ++k) {
+        const double ground = shade * (o.paperLevel * tint.paper[k] * (1.0 - lineCover) + o.gridLevel * tint.line[k] * lineCover);
+        const double animal = fishLevel * (tint.fish[k] * (1.0 - glint) + glint);
+        out[k] = alpha * animal + (1.0 - alpha) * ground;
+      }
+    }
+  }
+
+  // Camera: blur, uneven light, noise, quantization.
   if (o.blurSigmaPx > 0.0) cv::GaussianBlur(image, image, cv::Size(0, 0), o.blurSigmaPx, o.blurSigmaPx, cv::BORDER_REPLICATE);
   const double lightAngle = rng.uniform(0.0, 2.0 * std::numbers::pi);
   const Eigen::Vector2d lightDir(std::cos(lightAngle), std::sin(lightAngle));
   const Eigen::Vector2d hotSpot(rng.uniform(0.3, 0.7) * width, rng.uniform(0.3, 0.7) * height);
   const double diagonal = std::hypot(width, height);
+  const double fullScale = o.bitDepth == 16 ? 65535.0 : 255.0, perLevel = fullScale / 255.0;
   SimRandom noise(mixSeed(o.seed, 7002));
-  photo.gray.resize(static_cast<std::size_t>(width) * height);
+  photo.samples.resize(static_cast<std::size_t>(width) * height * C);
   for (int r = 0; r < height; ++r) {
+    const double* in = image.ptr<double>(r);
     for (int c = 0; c < width; ++c) {
       const Eigen::Vector2d q(c, r);
       const double gradient = 0.5 + lightDir.dot(q - Eigen::Vector2d(0.5 * width, 0.5 * height)) / diagonal;
       const double vignette = std::min(1.0, (q - hotSpot).squaredNorm() / (0.25 * diagonal * diagonal));
       const double light = 1.0 - o.lightFalloff * (0.5 * gradient + 0.5 * vignette);
-      const double value = image.at<double>(r, c) * light + o.noiseSigma * noise.normal();
-      photo.gray[static_cast<std::size_t>(r) * width + c] =
-          static_cast<std::uint8_t>(std::clamp(std::lround(value), 0L, 255L));
+      for (int k = 0; k < C; ++k) {
+        const double level = in[static_cast<std::ptrdiff_t>(c) * C + k] * light;
+        const double sigma = std::sqrt(o.noiseSigma * o.noiseSigma + o.shotNoise * std::max(0.0, level));
+        const double value = (level + sigma * noise.normal()) * perLevel;
+        photo.samples[(static_cast<std::size_t>(r) * width + c) * C + k] =
+            static_cast<std::uint16_t>(std::clamp(std::lround(value), 0L, static_cast<long>(fullScale)));
+      }
     }
   }
   return photo;
-}
-
-// PNG through libpng rather than OpenCV's imgcodecs: imgcodecs brings some 140 shared
-// libraries (GDAL among them) that cost every start of the program 60 ms or more. Level 9
-// with the RLE strategy, as OpenCV's encoder wrote these photos.
-void writePng(const LateralPhoto& photo, const std::filesystem::path& path) {
-  if (photo.width <= 0 || photo.height <= 0 || photo.gray.size() != static_cast<std::size_t>(photo.width) * photo.height)
-    throwGeometryError("photo has no pixels");
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    throw Error(ErrorKind::Internal, "libpng: cannot create a PNG writer");
-  }
-  std::string bytes;
-  const auto append = [](png_structp p, png_bytep data, png_size_t size) {
-    static_cast<std::string*>(png_get_io_ptr(p))->append(reinterpret_cast<const char*>(data), size);
-  };
-  if (setjmp(png_jmpbuf(png))) {  // libpng reports its errors by longjmp
-    png_destroy_write_struct(&png, &info);
-    throw Error(ErrorKind::Internal, "libpng: cannot encode the photo");
-  }
-  png_set_write_fn(png, &bytes, append, nullptr);
-  png_set_compression_level(png, 9);
-  png_set_compression_strategy(png, Z_RLE);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(photo.width), static_cast<png_uint_32>(photo.height), 8, PNG_COLOR_TYPE_GRAY,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int r = 0; r < photo.height; ++r)
-    png_write_row(png, photo.gray.data() + static_cast<std::size_t>(r) * static_cast<std::size_t>(photo.width));
-  png_write_end(png, info);
-  png_destroy_write_struct(&png, &info);
-  writeTextFile(path, bytes);
 }
 
 }  // namespace bodymodel

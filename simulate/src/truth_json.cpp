@@ -103,9 +103,14 @@ std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& fil
                                    "grid[1] nodes at u = j/grid[1] from the dorsal rail toward +y, the tail pole last; "
                                    "triangle fans at the poles, quads between, counter-clockwise seen from outside"}};
   if (photo) {
+    ordered_json outline = ordered_json::array();
+    for (const auto& q : photo->outlinePx)  // 1/1000 px is far below any test's tolerance
+      outline.push_back({std::round(q.x() * 1000.0) / 1000.0, std::round(q.y() * 1000.0) / 1000.0});
     j["photo"] = {{"file", photo->file},
                   {"width", photo->width},
                   {"height", photo->height},
+                  {"channels", photo->channels},
+                  {"bit_depth", photo->bitDepth},
                   {"px_per_mm", photo->pxPerMm},
                   {"grid_mm", photo->gridMm},
                   {"view", "lateral: the undistorted x-z silhouette, snout left, dorsal up"},
@@ -113,7 +118,14 @@ std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& fil
                   {"body_to_grid", rows(photo->bodyToGrid)},
                   {"grid_to_pixel", rows(photo->gridToPixel)},
                   {"body_to_pixel", rows(photo->bodyToPixel)},
-                  {"mapping_note", "3x3 row-major homogeneous: [px, py, w] = M * [x_mm, z_mm, 1], pixel = (px/w, py/w)"}};
+                  {"mapping_note", "3x3 row-major homogeneous: [px, py, w] = M * [x_mm, z_mm, 1], ideal pixel = (px/w, py/w); "
+                                   "then the lens distortion gives the image pixel"},
+                  {"lens_distortion", {{"k1", photo->lens.k1},
+                                       {"centre_px", {photo->lens.centre.x(), photo->lens.centre.y()}},
+                                       {"radius_px", photo->lens.radius},
+                                       {"model", "image = c + (ideal - c)*(1 + k1*r^2), r = |ideal - c|/radius_px"}}},
+                  {"outline_px", outline},
+                  {"outline_note", "the silhouette in image pixels: dorsal edge snout -> tail, then ventral edge tail -> snout"}};
   }
   return j.dump(2) + "\n";
 }

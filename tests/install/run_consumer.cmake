@@ -31,7 +31,8 @@ set(consumer ${WORK_DIR}/consumer)
 foreach(file
     ${BINDIR}/bodymodel
     ${LIBDIR}/libbodymodel_modeler.a ${LIBDIR}/libbodymodel_importers.a ${LIBDIR}/libbodymodel_exporters.a
-    ${LIBDIR}/libbodymodel_pipeline.a ${LIBDIR}/libbodymodel_simulate.a
+    ${LIBDIR}/libbodymodel_pipeline.a ${LIBDIR}/libbodymodel_simulate.a ${LIBDIR}/libbodymodel_photo.a
+    ${INCLUDEDIR}/bodymodel/photo/grid_calibration.hpp ${DOCDIR}/docs/photo.md
     ${INCLUDEDIR}/bodymodel/version.hpp ${INCLUDEDIR}/bodymodel/sweep.hpp ${INCLUDEDIR}/bodymodel/pipeline.hpp
     ${INCLUDEDIR}/bodymodel/exporters/outputs.hpp
     ${INCLUDEDIR}/bodymodel/importers/digitizer.hpp ${INCLUDEDIR}/bodymodel/exporters/cad_writers.hpp

@@ -4,7 +4,7 @@ cmake_minimum_required(VERSION 3.25)
 project(bodymodel_consumer LANGUAGES CXX)
 
 find_package(bodymodel CONFIG REQUIRED)
-foreach(target bodymodel::modeler bodymodel::importers bodymodel::exporters bodymodel::pipeline bodymodel::simulate)
+foreach(target bodymodel::modeler bodymodel::importers bodymodel::exporters bodymodel::pipeline bodymodel::simulate bodymodel::photo)
   if(NOT TARGET ${target})
     message(FATAL_ERROR "the bodymodel package has no ${target}")
   endif()

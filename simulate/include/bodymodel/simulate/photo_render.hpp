@@ -1,22 +1,33 @@
 #pragma once
-// Renders a synthetic reference photo: a dark fish silhouette lying on a 1 cm grid (thin dark
-// lines on a light background), seen through a mild perspective (a homography), with blur,
-// uneven light and sensor noise. Deterministic for a seed. The exact mapping from body-frame
-// millimetres to pixels is returned, so a correction stage can be tested against it.
+// Renders a synthetic reference photo of the undistorted fish lying on its side, just under
+// water, over a printed line grid, as a camera would take it:
+//  - the paper and its grid lines (every gridMm, visible all around the fish), a slight
+//    shadow of the fish on the paper, and the fish's thin edge letting the grid show through;
+//  - the fish shaded and textured: a darker back and a lighter belly, darker toward its rims
+//    (the body turns away), mottling, pale patches, an eye with its catch-light, highlights;
+//  - the camera: a mild perspective (a homography), one radial lens-distortion term, uneven
+//    light (a gradient and a vignette), optical blur, sensor noise (read noise and shot
+//    noise), 8 or 16 bits, grey or colour; written as PNG, or as JPEG at a chosen quality.
+// Deterministic for a seed. The exact mapping from body-frame millimetres to pixels and the
+// outline in pixels are returned, so that calibration and segmentation can be tested.
 //
 // Frames: body (x, z) mm (the lateral silhouette, x toward the tail, z dorsal) → grid-plane mm
 // (a rigid 2-D placement of the fish on the grid: small seeded tilt and shift; grid lines at
-// multiples of gridMm, origin at the grid's lower-left corner, z up) → pixels (x right, y down,
-// pixel centres at integer coordinates as in OpenCV) by a homography.
+// multiples of gridMm, origin at the grid's lower-left corner, z up) → ideal pixels by a
+// homography → image pixels by the lens distortion (x right, y down, pixel centres at integer
+// coordinates as in OpenCV).
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
 
+#include "bodymodel/simulate/lens_distortion.hpp"
+#include "bodymodel/simulate/parametric_body.hpp"
+
 namespace bodymodel {
 
 struct PhotoRenderOptions {
-  std::uint64_t seed = 1;          // drives placement, perspective, light direction and noise
+  std::uint64_t seed = 1;          // drives placement, perspective, light, fish pattern and noise
   double pxPerMm = 10.0;           // nominal scale before the perspective
   double gridMm = 10.0;            // grid spacing
   double gridLineMm = 0.3;         // grid line width
@@ -24,31 +35,55 @@ struct PhotoRenderOptions {
   double gridHeightMm = 60.0;      // grid area across it
   double marginPx = 30.0;          // paper margin around the grid area
   double perspective = 0.01;       // corner displacement, as a fraction of the image size (0: none)
+  double radialK1 = -0.006;        // lens distortion k1 (lens_distortion.hpp); < 0 barrel, 0 none
   double maxTiltDeg = 2.0;         // the fish lies rotated by a seeded angle in ±maxTiltDeg
   double maxShiftMm = 4.0;         // ... and shifted from the grid centre by up to this much
   double blurSigmaPx = 1.2;        // optical blur (Gaussian)
-  double lightFalloff = 0.18;      // brightness drops by up to this fraction (gradient + vignette)
-  double noiseSigma = 2.0;         // grey levels of Gaussian sensor noise
-  int paperLevel = 228;            // reflectance grey levels: paper,
-  int gridLevel = 140;             // grid lines (lighter than the paper/fish mid-level),
-  int fishLevel = 35;              // fish
-  int supersample = 4;             // anti-aliasing: render at this factor, then area-average
+  double lightFalloff = 0.22;      // brightness drops by up to this fraction (gradient + vignette)
+  double noiseSigma = 2.0;         // read noise, grey levels of an 8-bit image
+  double shotNoise = 0.02;         // shot noise: variance grows by this × level (8-bit levels)
+  double shadowOffsetMm = 1.2;     // the fish's shadow on the paper, shifted down-right this far
+  double shadowStrength = 0.10;    // ... darkening the paper by up to this fraction
+  double edgeOpacity = 0.70;       // the fish's thin rim lets (1 − this) of the grid show through
+  double edgeRampMm = 0.8;         // ... becoming opaque over this distance inside the outline
+  int paperLevel = 228;            // reflectance, grey levels: paper,
+  int gridLevel = 120;             // grid lines,
+  int backLevel = 38;              // the fish's back (dorsal edge),
+  int bellyLevel = 105;            // its belly (ventral edge),
+  int paleLevel = 150;             // the centre of a pale patch
+  int palePatches = 4;             // how many pale patches (seeded places and sizes)
+  bool colour = false;             // RGB (a warm paper, blue-grey lines, a brown fish) or grey
+  int bitDepth = 8;                // 8 or 16 bits per sample
+  int supersample = 4;             // anti-aliasing of edges and lines: 1..8
 };
 
 struct LateralPhoto {
   int width = 0, height = 0;
-  std::vector<std::uint8_t> gray;  // row-major, width × height, 8-bit grey
+  int channels = 1;                // 1 grey, 3 RGB
+  int bitDepth = 8;                // 8: samples 0..255; 16: 0..65535
+  std::vector<std::uint16_t> samples;  // row-major, channels interleaved (R, G, B)
   Eigen::Matrix3d bodyToGrid = Eigen::Matrix3d::Identity();   // homogeneous 2-D, body (x, z) mm → grid mm
-  Eigen::Matrix3d gridToPixel = Eigen::Matrix3d::Identity();  // homography, grid mm → pixel
+  Eigen::Matrix3d gridToPixel = Eigen::Matrix3d::Identity();  // homography, grid mm → ideal (undistorted) pixel
   Eigen::Matrix3d bodyToPixel = Eigen::Matrix3d::Identity();  // gridToPixel · bodyToGrid
+  RadialDistortion lens;                                      // ideal pixel → image pixel
+  std::vector<Eigen::Vector2d> outlinePx;  // the silhouette in image pixels (dense: 1000 points per rail)
+
+  // Body (x, z) mm and grid mm → image pixel, through the homography and the lens.
+  Eigen::Vector2d bodyToImage(const Eigen::Vector2d& body) const;
+  Eigen::Vector2d gridToImage(const Eigen::Vector2d& grid) const;
+  // The grey level at a pixel (channel average), 0..1 of the full scale.
+  double grey(int column, int row) const;
 };
 
-// `outline`: the closed silhouette polygon in body (x, z) mm (at least 3 points; the fish's
-// centre, the middle of its bounding box, is placed at the grid centre before tilt and shift).
-LateralPhoto renderLateralPhoto(const std::vector<Eigen::Vector2d>& outline, const PhotoRenderOptions& options = {});
+// Renders the lateral silhouette of `body` (its centre, the middle of its bounding box, is
+// placed at the grid centre before the tilt and shift). Throws an Input error for options out
+// of range.
+LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOptions& options = {});
 
-// PNG, 8-bit grey; throws an Io error naming the path when it cannot be written.
+// PNG (8 or 16 bit, grey or RGB); throws an Io error naming the path when it cannot be written.
 void writePng(const LateralPhoto& photo, const std::filesystem::path& path);
+// JPEG (8 bit only: a 16-bit photo is an Input error) at quality 1..100.
+void writeJpeg(const LateralPhoto& photo, const std::filesystem::path& path, int quality = 90);
 
 // Applies a homogeneous 2-D transform to a point.
 Eigen::Vector2d applyHomography(const Eigen::Matrix3d& h, const Eigen::Vector2d& p);

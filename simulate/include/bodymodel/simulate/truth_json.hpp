@@ -1,11 +1,13 @@
 #pragma once
 // truth.json of a simulated session: the species parameters, seed and options, the pose
 // (body → digitizer), the stations, the noise definition, the units, every curve's place in
-// session.txt, and (when a photo was rendered) its exact body-mm → pixel mapping.
+// session.txt, and (when a photo was rendered) its exact body-mm → pixel mapping (homography
+// and lens distortion) and its outline in pixels.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
 
+#include "bodymodel/simulate/lens_distortion.hpp"
 #include "bodymodel/simulate/simulate_cast.hpp"
 
 namespace bodymodel {
@@ -18,7 +20,10 @@ struct PhotoTruth {
   double gridMm = 10.0;
   Eigen::Matrix3d bodyToGrid = Eigen::Matrix3d::Identity();   // body (x, z) mm → grid mm
   Eigen::Matrix3d gridToPixel = Eigen::Matrix3d::Identity();  // grid mm → pixel (homography)
-  Eigen::Matrix3d bodyToPixel = Eigen::Matrix3d::Identity();  // body (x, z) mm → pixel
+  Eigen::Matrix3d bodyToPixel = Eigen::Matrix3d::Identity();  // body (x, z) mm → ideal pixel
+  RadialDistortion lens;                                      // ideal pixel → image pixel
+  std::vector<Eigen::Vector2d> outlinePx;                     // the silhouette in image pixels
+  int channels = 1, bitDepth = 8;
 };
 
 struct TruthFiles {

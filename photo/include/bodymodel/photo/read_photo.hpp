@@ -1,0 +1,19 @@
+#pragma once
+// Reads a reference photo: PNG, JPEG or TIFF, 8 or 16 bit, grey or colour (OpenCV imgcodecs,
+// which only this library links).
+#include <filesystem>
+#include <string_view>
+
+#include "bodymodel/photo/image.hpp"
+
+namespace bodymodel::photo {
+
+// Throws an Input error naming the file when it is missing or unreadable, is no PNG, JPEG or
+// TIFF, or is truncated (a PNG without its IEND chunk, a JPEG without its end marker, a TIFF
+// its decoder cannot finish).
+Image readPhoto(const std::filesystem::path& path);
+
+// The same from the file's bytes; `name` is used in messages.
+Image decodePhoto(std::string_view bytes, const std::string& name);
+
+}  // namespace bodymodel::photo
