@@ -23,6 +23,35 @@ double sample(const cv::Mat& m, const Eigen::Vector2d& q) {
   return (1 - fy) * ((1 - fx) * a[c] + fx * a[c + 1]) + fy * ((1 - fx) * b[c] + fx * b[c + 1]);
 }
 
+// Distance (px) from every pixel to the nearest grid line's centre, the lines drawn where the
+// calibration puts them (over the whole photo; where no line is printed nothing is lost).
+cv::Mat distanceToGridLines(const Image& image, const GridCalibration& c) {
+  cv::Mat lines(image.height, image.width, CV_8UC1, cv::Scalar(0));
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0, 0), Eigen::Vector2d(image.width - 1, 0), Eigen::Vector2d(0, image.height - 1),
+                                       Eigen::Vector2d(image.width - 1, image.height - 1)}) {
+    const Eigen::Vector2d g = c.imageToGrid(corner);
+    for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], g(k)), hi[k] = std::max(hi[k], g(k));
+  }
+  for (int k = 0; k < 2; ++k) lo[k] = std::floor(lo[k] / c.gridMm - 1.0) * c.gridMm, hi[k] = std::ceil(hi[k] / c.gridMm + 1.0) * c.gridMm;
+  // A calibration that puts thousands of lines on the photo is none to trust here: no rule.
+  if (!((hi[0] - lo[0]) / c.gridMm < 2000.0 && (hi[1] - lo[1]) / c.gridMm < 2000.0)) return {};
+  const auto draw = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const int steps = std::max(2, static_cast<int>(std::ceil((b - a).norm())));
+    std::vector<cv::Point> points;
+    for (int i = 0; i <= steps; ++i) {
+      const Eigen::Vector2d q = c.gridToImage(a + (b - a) * (double(i) / steps));
+      points.emplace_back(static_cast<int>(std::lround(q.x() * 16.0)), static_cast<int>(std::lround(q.y() * 16.0)));
+    }
+    cv::polylines(lines, points, false, cv::Scalar(255), 1, cv::LINE_8, 4);
+  };
+  for (double x = lo[0]; x <= hi[0] + 1e-9; x += c.gridMm) draw({x, lo[1]}, {x, hi[1]});
+  for (double z = lo[1]; z <= hi[1] + 1e-9; z += c.gridMm) draw({lo[0], z}, {hi[0], z});
+  cv::Mat distance;
+  cv::distanceTransform(lines == 0, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  return distance;
+}
+
 // The fish's region: the largest dark region, its holes filled; errors for none, two, or cut.
 cv::Mat fishRegion(const Image& image, const cv::Mat& normalized, const SilhouetteOptions& o) {
   const cv::Mat dark = detail::darkRegions(normalized, o.darkLevel, o.maxLineWidthPx);
@@ -56,9 +85,10 @@ cv::Mat fishRegion(const Image& image, const cv::Mat& normalized, const Silhouet
   cv::drawContours(fish, contours, -1, cv::Scalar(255), cv::FILLED);
   return fish;
 }
-}  // namespace
 
-Silhouette findSilhouettePx(const Image& image, const SilhouetteOptions& o) {
+// The outline; with `lineDistance` (distanceToGridLines), points whose edge lies on a grid
+// line are left out: there the line, not the fish, may make the grey level's step.
+Silhouette outline(const Image& image, const cv::Mat& lineDistance, const SilhouetteOptions& o) {
   if (!(o.darkLevel > 0.0 && o.darkLevel < 1.0) || !(o.maxLineWidthPx >= 1.0) || !(o.minAreaFraction > 0.0) ||
       !(o.secondBlobRatio > 0.0) || !(o.searchPx >= 5.0))
     throwInputError({image.source, 0, 0}, "silhouette options out of range");
@@ -113,21 +143,33 @@ Silhouette findSilhouettePx(const Image& image, const SilhouetteOptions& o) {
         }
       }
     }
+    if (!lineDistance.empty()) {
+      const int ex = std::clamp(static_cast<int>(std::lround(edge.x())), 0, fish.cols - 1);
+      const int ey = std::clamp(static_cast<int>(std::lround(edge.y())), 0, fish.rows - 1);
+      if (lineDistance.at<float>(ey, ex) <= 0.5 * o.maxLineWidthPx) {
+        ++s.onGridLines;
+        continue;
+      }
+    }
     s.outlinePx.push_back(edge);
   }
   s.refinedPercent = n ? static_cast<int>(std::lround(100.0 * refined / n)) : 0;
   double area = 0.0;
-  for (int i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < s.outlinePx.size(); ++i) {
     const auto& a = s.outlinePx[i];
-    const auto& b = s.outlinePx[(i + 1) % n];
+    const auto& b = s.outlinePx[(i + 1) % s.outlinePx.size()];
     area += a.x() * b.y() - b.x() * a.y();
   }
   s.areaPx = 0.5 * std::abs(area);
   return s;
 }
 
+}  // namespace
+
+Silhouette findSilhouettePx(const Image& image, const SilhouetteOptions& options) { return outline(image, cv::Mat(), options); }
+
 Silhouette findSilhouette(const Image& image, const GridCalibration& calibration, const SilhouetteOptions& options) {
-  Silhouette s = findSilhouettePx(image, options);
+  Silhouette s = outline(image, distanceToGridLines(image, calibration), options);
   s.outlineMm.reserve(s.outlinePx.size());
   for (const auto& p : s.outlinePx) s.outlineMm.push_back(calibration.imageToGrid(p));
   return s;

@@ -33,10 +33,11 @@ void validate(const PhotoRenderOptions& o) {
   const bool ok = o.pxPerMm > 0.0 && o.gridMm > 0.0 && o.gridLineMm > 0.0 && o.gridWidthMm > 0.0 && o.gridHeightMm > 0.0 &&
                   o.supersample >= 1 && o.supersample <= 8 && std::abs(o.radialK1) < 0.2 && o.edgeOpacity > 0.0 &&
                   o.edgeOpacity <= 1.0 && o.edgeRampMm > 0.0 && o.shadowStrength >= 0.0 && o.shadowStrength < 1.0 &&
-                  o.palePatches >= 0 && o.blurSigmaPx >= 0.0 && o.noiseSigma >= 0.0 && o.shotNoise >= 0.0;
+                  o.palePatches >= 0 && std::abs(o.cameraRollDeg) <= 45.0 && o.blurSigmaPx >= 0.0 && o.noiseSigma >= 0.0 && o.shotNoise >= 0.0;
   if (!ok)
     throwInputError({}, "photo options: scale, grid, line width and edge ramp must be positive, supersample 1..8, "
-                        "|k1| < 0.2, edge opacity in (0, 1], shadow strength in [0, 1), no negative noise or blur");
+                        "|k1| < 0.2, |camera roll| <= 45 degrees, edge opacity in (0, 1], shadow strength in [0, 1), "
+                        "no negative noise or blur");
   if (o.bitDepth != 8 && o.bitDepth != 16) throwInputError({}, "photo options: bit depth must be 8 or 16");
 }
 
@@ -96,8 +97,12 @@ LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOpt
                                       {0.f, static_cast<float>(o.gridHeightMm)}};
   cv::Point2f pixelCorners[4];
   const double jitter = o.perspective * std::min(width, height);
+  const double roll = o.cameraRollDeg * std::numbers::pi / 180.0;
+  const cv::Point2f imageCentre(static_cast<float>(0.5 * (width - 1)), static_cast<float>(0.5 * (height - 1)));
   for (int i = 0; i < 4; ++i) {
-    pixelCorners[i] = nominal(gridCorners[i].x, gridCorners[i].y);
+    const cv::Point2f d = nominal(gridCorners[i].x, gridCorners[i].y) - imageCentre;
+    pixelCorners[i] = imageCentre + cv::Point2f(static_cast<float>(std::cos(roll) * d.x - std::sin(roll) * d.y),
+                                                static_cast<float>(std::sin(roll) * d.x + std::cos(roll) * d.y));
     pixelCorners[i].x += static_cast<float>(rng.uniform(-jitter, jitter));
     pixelCorners[i].y += static_cast<float>(rng.uniform(-jitter, jitter));
   }

@@ -2,6 +2,7 @@
 // renderer's exact mapping: residual, scale, the whole mapping; bad photos.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cstdio>
 
 #include "bodymodel/error.hpp"
@@ -65,6 +66,33 @@ TEST(GridCalibration, StrongerPerspectiveAndDistortionColourSixteenBit) {
   const Measured p = calibrateAndCompare(render);
   EXPECT_LE(p.rmsPx, 0.3);
   EXPECT_LE(std::abs(p.scaleError), 0.001);
+}
+
+TEST(GridCalibration, AGridTurnedInThePhotoAndCutByItsBorder) {
+  // The camera turned by 8°: the grid's ends leave the photo, so the numbering's origin is
+  // not the grid's corner; the fitted mapping equals the truth up to whole grid steps.
+  PhotoRenderOptions render;
+  render.seed = 51;
+  render.cameraRollDeg = 8.0;
+  const LateralPhoto truth = renderLateralPhoto(truthBody(), render);
+  const photo::GridCalibration c = photo::calibrateGrid(asImage(truth));
+  const Eigen::Matrix3d pixelToGrid = truth.gridToPixel.inverse();
+  const auto truthGrid = [&](const Eigen::Vector2d& px) { return applyHomography(pixelToGrid, truth.lens.undistort(px)); };
+  const Eigen::Vector2d offset = (truthGrid(c.gridToImage({0.0, 0.0})) / render.gridMm).array().round().matrix() * render.gridMm;
+  double worst = 0.0;
+  int inside = 0;
+  for (double x = 0.0; x <= render.gridWidthMm; x += 5.0)
+    for (double z = 0.0; z <= render.gridHeightMm; z += 5.0) {
+      const Eigen::Vector2d p = truth.gridToImage({x, z});
+      if (p.x() < 0 || p.y() < 0 || p.x() > truth.width - 1 || p.y() > truth.height - 1) continue;
+      worst = std::max(worst, (c.gridToImage(Eigen::Vector2d(x, z) - offset) - p).norm());
+      ++inside;
+    }
+  std::printf("roll 8 deg: rms %.3f px, %d of %d intersections, %d + %d lines, mapping error <= %.3f px over %d grid points\n", c.rmsPx,
+              c.intersectionsUsed, c.intersectionsFound, c.linesAlong, c.linesAcross, worst, inside);
+  EXPECT_LE(c.rmsPx, 0.3);
+  EXPECT_LE(worst, 0.5);
+  EXPECT_NEAR(c.pxPerMm, 10.0, 0.3);
 }
 
 TEST(GridCalibration, AHomographyAloneCannotAbsorbTheLensButTheCentralGridHelps) {

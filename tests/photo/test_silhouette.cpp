@@ -34,9 +34,10 @@ Boundary segmentAndCompare(const PhotoRenderOptions& render, const char* what) {
   std::vector<Eigen::Vector2d> truthMm;
   for (const auto& p : truthBody().lateralOutline()) truthMm.push_back(applyHomography(truth.bodyToGrid, p));
   for (const auto& q : s.outlineMm) b.worstMm = std::max(b.worstMm, distanceToPolygon(q, truthMm));
-  std::printf("%s seed %llu: %zu outline points (%d %% sub-pixel), mean error %.3f px (truth -> outline %.3f px), worst %.3f mm\n", what,
-              static_cast<unsigned long long>(render.seed), s.outlinePx.size(), s.refinedPercent, b.detectedToTruth, b.truthToDetected,
-              b.worstMm);
+  std::printf("%s seed %llu: %zu outline points (%d %% sub-pixel, %d left out on grid lines), mean error %.3f px "
+              "(truth -> outline %.3f px), worst %.3f mm\n",
+              what, static_cast<unsigned long long>(render.seed), s.outlinePx.size(), s.refinedPercent, s.onGridLines, b.detectedToTruth,
+              b.truthToDetected, b.worstMm);
   return b;
 }
 
@@ -55,7 +56,7 @@ TEST(Silhouette, MeanBoundaryErrorIsUnderOnePixelOnSeveralSeeds) {
     const Boundary b = segmentAndCompare(render, "grey 8-bit");
     EXPECT_LE(b.detectedToTruth, 1.0) << "seed " << seed;
     EXPECT_LE(b.truthToDetected, 1.0) << "seed " << seed;
-    EXPECT_LE(b.worstMm, 1.0) << "seed " << seed;
+    EXPECT_LE(b.worstMm, 0.5) << "seed " << seed;  // 5 px anywhere, the tail tip included
   }
 }
 

@@ -54,7 +54,7 @@ struct GridCalibration {
 };
 
 // Throws an Input error naming the photo when no grid is found (too few lines or
-// intersections, or no consistent numbering), or when the options are out of range.
+// intersections, or too few of them agree with one grid), or when the options are out of range.
 GridCalibration calibrateGrid(const Image& image, const GridCalibrationOptions& options = {});
 
 // A grid spacing that contradicts the body length: with the recipe's spacing the photo makes

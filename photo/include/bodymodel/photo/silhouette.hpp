@@ -8,7 +8,11 @@
 // fish and its holes (pale patches, highlights, the eye) are filled; each point of its boundary
 // is then moved along the boundary's normal to where the grey level crosses half-way between
 // the fish just inside and the paper just outside (the brightest paper nearby, so that a grid
-// line or the slight shadow next to the edge does not pull it outward).
+// line or the slight shadow next to the edge does not pull it outward). With a calibration,
+// boundary points whose edge falls on a grid line (within maxLineWidthPx/2 of where the
+// calibration puts a line) are left out: where a line runs along or across the edge, the
+// line's own edge could be taken for the fish's (a line along the edge widens the dark region
+// by its width). The outline bridges these short gaps.
 //
 // Not handled here: a mirrored photo (the other side of the fish). Its outline looks like a
 // valid one; the registration (which fits the model's lateral projection to it) detects it as
@@ -35,6 +39,7 @@ struct Silhouette {
   std::vector<Eigen::Vector2d> outlineMm;  // the same in grid-plane mm (through the calibration)
   double areaPx = 0.0;
   int refinedPercent = 0;                  // per cent of boundary points moved to sub-pixel
+  int onGridLines = 0;                     // boundary points left out: a grid line lies on the edge there
 };
 
 // Throws an Input error naming the photo when there is no fish (no dark region large enough),

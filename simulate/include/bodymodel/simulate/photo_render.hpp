@@ -36,6 +36,7 @@ struct PhotoRenderOptions {
   double marginPx = 30.0;          // paper margin around the grid area
   double perspective = 0.01;       // corner displacement, as a fraction of the image size (0: none)
   double radialK1 = -0.006;        // lens distortion k1 (lens_distortion.hpp); < 0 barrel, 0 none
+  double cameraRollDeg = 0.0;      // the camera turned about its axis: the grid turns by this in the image
   double maxTiltDeg = 2.0;         // the fish lies rotated by a seeded angle in ±maxTiltDeg
   double maxShiftMm = 4.0;         // ... and shifted from the grid centre by up to this much
   double blurSigmaPx = 1.2;        // optical blur (Gaussian)
