@@ -4,7 +4,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cp
 foreach(src ${bench_sources})
   get_filename_component(stem ${src} NAME_WE)
   add_executable(${stem} ${src})
-  target_link_libraries(${stem} PRIVATE bodymodel::pipeline bodymodel::importers bodymodel::exporters bodymodel::modeler
+  target_link_libraries(${stem} PRIVATE bodymodel::pipeline bodymodel::importers bodymodel::exporters bodymodel::photo bodymodel::modeler
     benchmark::benchmark TKXSBase TKSTEP TKIGES TKSTEPBase TKMesh TKOffset TKTopAlgo assimp::assimp OpenMeshCore CGAL::CGAL
     nlohmann_json::nlohmann_json)
   target_compile_definitions(${stem} PRIVATE BODYMODEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
