@@ -30,7 +30,7 @@ bodymodel_add_suite(test_modeler modeler bodymodel::modeler bodymodel::simulate
 bodymodel_add_suite(test_importers importers bodymodel::importers
   TKXSBase TKSTEP TKIGES TKSTEPBase TKXDESTEP TKXDEIGES)
 bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::pipeline bodymodel::importers bodymodel::simulate
-  TKXSBase TKSTEP TKIGES TKSTEPBase assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json)
+  TKXSBase TKSTEP TKIGES TKSTEPBase TKBO assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json ZLIB::ZLIB)
 bodymodel_add_suite(test_pipeline pipeline bodymodel::pipeline)
 bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs)
 # Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).

@@ -2,8 +2,9 @@
 // 3D/3dmodel.model (one object, one mesh, in millimetres, one build item). Written here
 // rather than through assimp, whose exporter took 0.36 s for the sample's 81,510-triangle
 // print mesh (most of it in its bundled deflate) and kept 6 significant digits (1 µm at
-// 190 mm, a quarter of the print tolerance); this one writes each float32 coordinate with
-// the digits that read it back exactly.
+// 190 mm, a quarter of the print tolerance); this one writes each coordinate with 10
+// significant digits of its double (3MF numbers are decimal text, not float32: 1 nm at
+// 190 mm), as the ASCII STL writer does.
 #include <fmt/format.h>
 
 #include <iterator>
@@ -31,6 +32,9 @@ constexpr std::string_view kRelationships =
     "<Relationship Target=\"/3D/3dmodel.model\" Id=\"rel0\" "
     "Type=\"http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel\"/>\n"
     "</Relationships>\n";
+
+// Significant digits of each written coordinate.
+constexpr int kSignificantDigits = 10;
 
 std::string xmlEscaped(const std::string& text) {
   std::string out;
@@ -60,8 +64,8 @@ std::string modelXml(const Mesh& mesh, const MeshWriteOptions& options) {
                  "<resources>\n<object id=\"1\" type=\"model\" name=\"{0}\">\n<mesh>\n<vertices>\n",
                  xmlEscaped(detail::specimenLabel(options)));
   for (const Eigen::Vector3d& p : mesh.vertices)
-    fmt::format_to(out, "<vertex x=\"{}\" y=\"{}\" z=\"{}\"/>\n", static_cast<float>(p.x()), static_cast<float>(p.y()),
-                   static_cast<float>(p.z()));
+    fmt::format_to(out, "<vertex x=\"{:.{}g}\" y=\"{:.{}g}\" z=\"{:.{}g}\"/>\n", p.x(), kSignificantDigits, p.y(),
+                   kSignificantDigits, p.z(), kSignificantDigits);
   xml += "</vertices>\n<triangles>\n";
   for (const auto& t : triangles) fmt::format_to(out, "<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"/>\n", t[0], t[1], t[2]);
   xml += "</triangles>\n</mesh>\n</object>\n</resources>\n<build>\n<item objectid=\"1\"/>\n</build>\n</model>\n";

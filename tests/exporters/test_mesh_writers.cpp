@@ -8,12 +8,15 @@
 #include <assimp/scene.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <regex>
 #include <thread>
+#include <zlib.h>
 
 #include "bodymodel/error.hpp"
 #include "bodymodel/exporters/mesh_writers.hpp"
@@ -217,6 +220,59 @@ TEST_F(MeshWriters, ThreeMfReimportsWithTheSameCountsAndIsReproducible) {
   const Mesh back = readMesh(dir_ / "a.3mf");
   EXPECT_EQ(back.vertices.size(), sphere.vertices.size());
   EXPECT_EQ(back.faces.size(), sphere.triangleCount());
+}
+
+// The bytes of one entry of a zip archive (stored or deflated), found by its local header.
+std::string zipEntry(const std::string& zip, const std::string& name) {
+  const auto u16 = [&](std::size_t at) {
+    return static_cast<unsigned>(static_cast<unsigned char>(zip[at])) |
+           static_cast<unsigned>(static_cast<unsigned char>(zip[at + 1])) << 8;
+  };
+  const auto u32 = [&](std::size_t at) { return u16(at) | u16(at + 2) << 16; };
+  for (std::size_t at = zip.find("PK\x03\x04"); at != std::string::npos; at = zip.find("PK\x03\x04", at + 4)) {
+    const unsigned method = u16(at + 8), packed = u32(at + 18), size = u32(at + 22);
+    const std::size_t nameLength = u16(at + 26), extraLength = u16(at + 28);
+    if (zip.compare(at + 30, nameLength, name) != 0) continue;
+    const std::string data = zip.substr(at + 30 + nameLength + extraLength, packed);
+    if (method == 0) return data;
+    std::string out(size, '\0');
+    z_stream z{};
+    inflateInit2(&z, -15);  // raw deflate, as zip stores it
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+    z.avail_in = static_cast<uInt>(data.size());
+    z.next_out = reinterpret_cast<Bytef*>(out.data());
+    z.avail_out = static_cast<uInt>(out.size());
+    const int status = inflate(&z, Z_FINISH);
+    inflateEnd(&z);
+    if (status != Z_STREAM_END) ADD_FAILURE() << name << ": inflate failed";
+    return out;
+  }
+  ADD_FAILURE() << "no zip entry " << name;
+  return {};
+}
+
+TEST_F(MeshWriters, ThreeMfCoordinatesKeepAtLeastNineSignificantDigits) {
+  // Coordinates of a 190 mm body with digits down to 1e-9 mm; float32 would keep about 7.
+  Mesh mesh;
+  mesh.vertices = {{123.456789012, -98.7654321098, 0.0123456789012},
+                   {187.123456789, 1.23456789012, -45.6789012345},
+                   {-0.224003358938, 12.3456789012, 7.89012345678}};
+  mesh.faces.push_back({0, 1, 2, Mesh::kNone});
+  write3mf(mesh, dir_ / "digits.3mf", named("digits"));
+  const std::string model = zipEntry(readBytes(dir_ / "digits.3mf"), "3D/3dmodel.model");
+  static const std::regex vertex(R"re(<vertex x="([^"]+)" y="([^"]+)" z="([^"]+)"/>)re");
+  std::vector<Eigen::Vector3d> back;
+  for (auto it = std::sregex_iterator(model.begin(), model.end(), vertex); it != std::sregex_iterator(); ++it)
+    back.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]));
+  ASSERT_EQ(back.size(), mesh.vertices.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const double written = mesh.vertices[i][k];
+      // Nine significant digits: within half a unit of the ninth digit.
+      const double halfUnit = 0.5 * std::pow(10.0, std::floor(std::log10(std::abs(written))) - 8);
+      EXPECT_LE(std::abs(back[i][k] - written), halfUnit) << "vertex " << i << " coordinate " << k << ": " << written;
+    }
+  }
 }
 
 TEST_F(MeshWriters, GltfIsValidJsonWithItsBinBufferAndReimports) {
