@@ -240,6 +240,56 @@ bool looksLikePly(const std::string& bytes) {
   return head == "ply";
 }
 
+// --- binary STL size check -----------------------------------------------------------
+// assimp takes an STL as binary only when its size is exactly 84 + 50 × the triangle count
+// of its header, and otherwise as ASCII, so a truncated binary STL is reported as "failed
+// to determine STL storage representation". Said here instead: what the header promises and
+// what the file holds.
+constexpr std::size_t kStlHeaderBytes = 84;    // 80-byte header and the triangle count
+constexpr std::size_t kStlTriangleBytes = 50;  // normal, three corners, attribute word
+constexpr std::size_t kStlAsciiProbeBytes = 500;  // assimp's look for ASCII text
+
+bool hasStlExtension(const std::string& extension) {
+  std::string lower = extension;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower == "stl" || lower == ".stl";
+}
+
+// ASCII STL as assimp sees it: "solid" after leading blanks; here also only text bytes in
+// the first bytes, since many binary headers start with "solid" too.
+bool looksLikeAsciiStl(std::string_view head) {
+  const std::size_t start = head.find_first_not_of(" \t\r\n");
+  if (start == std::string_view::npos || head.substr(start, 5) != "solid") return false;
+  for (const char c : head.substr(0, kStlAsciiProbeBytes)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte == 0 || byte > 127) return false;
+  }
+  return true;
+}
+
+// `head` holds the file's first bytes (at least kStlAsciiProbeBytes when the file has them).
+void checkBinaryStlSize(std::string_view head, std::uint64_t fileSize, const std::string& source) {
+  if (looksLikeAsciiStl(head)) return;  // assimp's ASCII reader checks its own syntax
+  const SourceLocation where{source, 0, 0};
+  if (fileSize < kStlHeaderBytes)
+    throwInputError(where, "a binary STL of " + std::to_string(fileSize) + " bytes ends inside its " +
+                               std::to_string(kStlHeaderBytes) +
+                               "-byte header; expected a complete STL file (the file is truncated)");
+  std::uint32_t promised = 0;
+  for (int b = 3; b >= 0; --b) promised = (promised << 8) | static_cast<unsigned char>(head[80 + b]);
+  const std::uint64_t expectedSize = kStlHeaderBytes + std::uint64_t{promised} * kStlTriangleBytes;
+  if (fileSize == expectedSize) return;
+  const std::uint64_t held = (fileSize - kStlHeaderBytes) / kStlTriangleBytes;
+  const std::uint64_t partial = (fileSize - kStlHeaderBytes) % kStlTriangleBytes;
+  std::string message = "a binary STL whose header promises " + std::to_string(promised) + " triangles (" +
+                        std::to_string(expectedSize) + " bytes) holds " + std::to_string(held) + " whole triangles";
+  if (partial > 0) message += " and " + std::to_string(partial) + " bytes of another";
+  message += " (" + std::to_string(fileSize) + " bytes); ";
+  message += fileSize < expectedSize ? "the file is truncated: copy or export it again"
+                                     : "the file has bytes after its last triangle: export it again";
+  throwInputError(where, message);
+}
+
 Mesh toMesh(const aiScene* scene, const Assimp::Importer& importer, const std::string& source) {
   if (scene == nullptr || scene->mRootNode == nullptr) throwImportError(source, importer.GetErrorString());
   Mesh mesh = MeshCollector(*scene, source).collect();
@@ -321,9 +371,12 @@ Mesh readMesh(const std::filesystem::path& path) {
     throwInputError(SourceLocation{path.string(), 0, 0}, "the file is empty; expected a mesh");
   {
     std::ifstream in(path, std::ios::binary);
-    char head[3] = {};
-    in.read(head, 3);
-    if (looksLikePly(std::string(head, static_cast<std::size_t>(in.gcount())))) {
+    std::string head(kStlAsciiProbeBytes, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && hasStlExtension(path.extension().string())) checkBinaryStlSize(head, size, path.string());
+    if (looksLikePly(head)) {
       in.clear();
       in.seekg(0);
       checkPlyStructure(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), path.string());
@@ -341,6 +394,7 @@ Mesh readMesh(std::istream& in, const std::string& formatHint, const std::string
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.empty()) throwInputError(SourceLocation{sourceName, 0, 0}, "the input is empty; expected a mesh");
   if (looksLikePly(bytes)) checkPlyStructure(bytes, sourceName);
+  if (hasStlExtension(formatHint)) checkBinaryStlSize(bytes, bytes.size(), sourceName);
   auto import = [&] {
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, formatHint.c_str());

@@ -189,6 +189,16 @@ TEST_F(Inspect, ADamaged3mfBehindAPrefixIsOneInputError) {
   }
 }
 
+TEST_F(Inspect, ATruncatedBinaryStlSaysHowManyTrianglesItsHeaderPromisesAndHolds) {
+  writeMesh(test::cubeMesh(10.0), dir_ / "cube.stl");  // 12 triangles: 84 + 12 × 50 bytes
+  fs::resize_file(dir_ / "cube.stl", 84 + 7 * 50 + 13);
+  const ProgramRun run = inspect(quoted("cube.stl"));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "error: " + (dir_ / "cube.stl").string() +
+                         ": a binary STL whose header promises 12 triangles (684 bytes) holds 7 whole triangles and "
+                         "13 bytes of another (447 bytes); the file is truncated: copy or export it again\n");
+}
+
 TEST_F(Inspect, NoFileIsAUsageError) {
   const ProgramRun run = inspect("");
   EXPECT_EQ(run.status, 2);

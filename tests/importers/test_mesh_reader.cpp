@@ -192,6 +192,46 @@ TEST(MeshReader, GarbageIsAnInputErrorNamingTheSource) {
   EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos) << e.what();
 }
 
+// A binary STL with `promised` in its header and `bytes` bytes after the header.
+std::string binaryStl(std::uint32_t promised, std::size_t bytes) {
+  std::string stl = "binary STL, units mm";
+  stl.resize(80, ' ');
+  stl.append(reinterpret_cast<const char*>(&promised), 4);
+  stl.append(bytes, '\0');
+  return stl;
+}
+
+TEST(MeshReader, ATruncatedBinaryStlSaysWhatItsHeaderPromisesAndWhatItHolds) {
+  Error e = errorOf(binaryStl(1000, 3 * 50 + 20), "stl", "cut.stl");
+  EXPECT_EQ(e.kind(), ErrorKind::Input);
+  EXPECT_STREQ(e.what(),
+               "cut.stl: a binary STL whose header promises 1000 triangles (50084 bytes) holds 3 whole triangles "
+               "and 20 bytes of another (254 bytes); the file is truncated: copy or export it again");
+  e = errorOf(binaryStl(2, 2 * 50 + 7), "stl", "long.stl");
+  EXPECT_STREQ(e.what(),
+               "long.stl: a binary STL whose header promises 2 triangles (184 bytes) holds 2 whole triangles and 7 "
+               "bytes of another (191 bytes); the file has bytes after its last triangle: export it again");
+  e = errorOf(binaryStl(0, 0).substr(0, 40), "stl", "stub.stl");
+  EXPECT_STREQ(e.what(),
+               "stub.stl: a binary STL of 40 bytes ends inside its 84-byte header; expected a complete STL file (the "
+               "file is truncated)");
+}
+
+TEST(MeshReader, ATruncatedBinaryStlOnDiskIsCheckedToo) {
+  const fs::path path = fs::temp_directory_path() / "bodymodel_mesh_reader_cut.STL";
+  std::ofstream(path, std::ios::binary) << binaryStl(12, 5 * 50);
+  try {
+    readMesh(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input);
+    EXPECT_EQ(std::string(e.what()), path.string() + ": a binary STL whose header promises 12 triangles (684 bytes) "
+                                                      "holds 5 whole triangles (334 bytes); the file is truncated: "
+                                                      "copy or export it again");
+  }
+  fs::remove(path);
+}
+
 TEST(MeshReader, TruncatedBinaryStlIsAnInputError) {
   std::string bytes(80, ' ');
   const std::uint32_t count = 1000;  // promises 50 kB, delivers none
