@@ -7,12 +7,9 @@
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Reader.hxx>
 #include <IGESData_IGESEntity.hxx>
-#include <Interface_Check.hxx>
-#include <Interface_CheckIterator.hxx>
 #include <Interface_InterfaceModel.hxx>
 #include <Interface_Static.hxx>
 #include <STEPControl_Reader.hxx>
-#include <StepData_StepModel.hxx>
 #include <Standard_Failure.hxx>
 #include <StepRepr_Representation.hxx>
 #include <StepRepr_RepresentationItem.hxx>
@@ -45,6 +42,7 @@
 #include "bodymodel/text_file.hpp"
 #include "child_guard.hpp"
 #include "digitizer_parse.hpp"
+#include "occ_model_check.hpp"
 
 namespace bodymodel {
 namespace detail {
@@ -170,43 +168,6 @@ class ScopedStaticInteger {
   bool present_ = false;
 };
 
-// Line of the STEP entity instance "#ident = ..." in `text`; 0 when not found.
-std::size_t lineOfStepEntity(std::string_view text, int ident) {
-  const std::string label = "#" + std::to_string(ident);
-  detail::LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
-    line = detail::trim(line);
-    if (line.substr(0, label.size()) != label) continue;
-    const std::string_view after = detail::trim(line.substr(label.size()));
-    if (!after.empty() && after.front() == '=') return lines.lineNumber();
-  }
-  return 0;
-}
-
-// Rejects a model in which OCC's loader flagged an entity (a parameter of the wrong type, an
-// unresolved reference): OCC's transfer dereferences the fields it left empty and crashes.
-void requireCleanModel(const XSControl_Reader& reader, std::string_view stepText, const std::string& format,
-                       const std::string& sourceName) {
-  const Interface_CheckIterator checks = reader.WS()->ModelCheckList(Standard_False);
-  const Handle(Interface_InterfaceModel) model = reader.Model();
-  for (checks.Start(); checks.More(); checks.Next()) {
-    const Handle(Interface_Check)& check = checks.Value();
-    const Standard_Integer number = checks.Number();  // 0: a global (header) finding
-    if (check.IsNull() || !check->HasFailed() || number <= 0 || model.IsNull() || number > model->NbEntities())
-      continue;
-    SourceLocation where{sourceName, 0, 0};
-    std::string entity = "entity " + std::to_string(number);
-    if (const Handle(StepData_StepModel) step = Handle(StepData_StepModel)::DownCast(model); !step.IsNull()) {
-      const Standard_Integer ident = step->IdentLabel(model->Value(number));
-      entity = "entity #" + std::to_string(ident);
-      where.line = lineOfStepEntity(stepText, ident);
-    }
-    throwInputError(where, "invalid " + format + " " + entity + " (" + std::string(detail::trim(check->CFail(1))) +
-                               "); expected a valid " + format + " file with curves");
-  }
-}
-
 // Runs `read` and turns OpenCASCADE exceptions into input errors naming the file.
 template <class Read>
 DigitizedSession guarded(const std::string& format, const std::string& sourceName, Read read) {
@@ -241,7 +202,7 @@ DigitizedSession readStepText(const std::string& bytes, const std::string& sourc
     if (reader.ReadStream(sourceName.c_str(), text) != IFSelect_RetDone)
       throwInputError(SourceLocation{sourceName, 0, 0},
                       "not a readable STEP file; expected an ISO 10303-21 file with curves");
-    requireCleanModel(reader, bytes, "STEP", sourceName);
+    detail::requireCleanModel(reader, bytes, "STEP", sourceName, "a valid STEP file with curves");
     reader.TransferRoots();
     return curvesOf(reader, reader.OneShape(), "STEP", sourceName, options);
   });
@@ -256,7 +217,7 @@ DigitizedSession readIgesPath(const std::string& path, const std::string& source
     const ScopedStaticInteger keepSplines("read.iges.bspline.continuity", 0);
     if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
       throwInputError(SourceLocation{sourceName, 0, 0}, "not a readable IGES file; expected an IGES file with curves");
-    requireCleanModel(reader, {}, "IGES", sourceName);
+    detail::requireCleanModel(reader, {}, "IGES", sourceName, "a valid IGES file with curves");
     reader.TransferRoots();
     return curvesOf(reader, reader.OneShape(), "IGES", sourceName, options);
   });
