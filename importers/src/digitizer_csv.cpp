@@ -93,10 +93,11 @@ DigitizedSession readCurveCsv(std::istream& in, const std::string& sourceName, c
 
   const std::size_t headerLine = lines.lineNumber();
   const SourceLocation headerWhere{sourceName, headerLine, 0};
-  detail::requireTextLabel(line, headerWhere);
-  const char delimiter = detectDelimiter(line);
+  detail::LabelDecoder labels;
+  const std::string headerText = labels.decode(line, headerWhere);
+  const char delimiter = detectDelimiter(headerText);
   std::vector<std::string> fields;
-  if (!splitRow(line, delimiter, fields)) throwInputError(headerWhere, "unclosed quote in the header; expected " + std::string(kExpectedHeader));
+  if (!splitRow(headerText, delimiter, fields)) throwInputError(headerWhere, "unclosed quote in the header; expected " + std::string(kExpectedHeader));
   const std::vector<std::string> header = fields;
 
   // Column index of each name we use; -1 when absent. Order: curve x y z i j k.
@@ -142,9 +143,8 @@ DigitizedSession readCurveCsv(std::istream& in, const std::string& sourceName, c
     const std::string& curveName = fields[static_cast<std::size_t>(column[0])];
     auto [it, isNew] = curveIndex.try_emplace(curveName, session.curves.size());
     if (isNew) {
-      detail::requireTextLabel(curveName, where);
       DigitizedCurve& curve = session.curves.emplace_back();
-      curve.name = curveName;
+      curve.name = labels.decode(curveName, where);
       curve.role = roleFromName(curve.name);
       curve.source = where;
     }
@@ -152,6 +152,7 @@ DigitizedSession readCurveCsv(std::istream& in, const std::string& sourceName, c
   }
   detail::requireSomePoints(session, SourceLocation{sourceName, lines.lineNumber(), 0},
                             "rows of points below the header (curve,x,y,z)");
+  labels.addWarning(session.warnings);
   return session;
 }
 

@@ -49,6 +49,7 @@ DigitizedSession readObjPolylines(std::istream& in, const std::string& sourceNam
   }
   std::vector<PendingCurve> curves;
   std::string currentName;
+  detail::LabelDecoder labels;
   std::size_t currentNameLine = 0;
   long long lastCurveOfName = -1;  // curve the next 'l' may continue; -1 after 'o'/'g'
 
@@ -78,9 +79,8 @@ DigitizedSession readObjPolylines(std::istream& in, const std::string& sourceNam
                                    std::to_string(count) + " numbers");
       vertices.push_back(detail::makePoint(values, false, options, where));
     } else if (keyword == "o" || keyword == "g") {
-      const std::string_view name = detail::trim(line.substr(pos));
-      detail::requireTextLabel(name, where);
-      currentName.assign(name);
+      const std::string name = labels.decode(detail::trim(line.substr(pos)), where);
+      currentName = name;
       currentNameLine = name.empty() ? 0 : lineNumber;
       lastCurveOfName = -1;
     } else if (keyword == "l") {
@@ -145,6 +145,7 @@ DigitizedSession readObjPolylines(std::istream& in, const std::string& sourceNam
     curve.source = pending.labelLine != 0 ? SourceLocation{sourceName, pending.labelLine, 0}
                                           : curve.points.front().source;
   }
+  labels.addWarning(session.warnings);
   return session;
 }
 

@@ -150,6 +150,69 @@ void requireTextLabel(std::string_view label, const SourceLocation& where) {
   }
 }
 
+namespace {
+// Latin-1 text: no control bytes (C0, DEL or the C1 range 0x80-0x9F, which Latin-1 leaves
+// unused) and at least one byte from 0xA0 up.
+bool isLatin1Text(std::string_view label) {
+  bool high = false;
+  for (const char c : label) {
+    const auto byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && byte != '\t') || (byte >= 0x7F && byte < 0xA0)) return false;
+    high = high || byte >= 0xA0;
+  }
+  return high;
+}
+
+// Each Latin-1 byte is the code point of the same value: two UTF-8 bytes from 0x80 up.
+std::string latin1ToUtf8(std::string_view label) {
+  std::string out;
+  out.reserve(label.size() * 2);
+  for (const char c : label) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x80) {
+      out += c;
+    } else {
+      out += static_cast<char>(0xC0 | (byte >> 6));
+      out += static_cast<char>(0x80 | (byte & 0x3F));
+    }
+  }
+  return out;
+}
+
+bool isUtf8(std::string_view label) {
+  for (std::size_t i = 0; i < label.size();) {
+    const std::size_t n = utf8SequenceLength(label, i);
+    if (n == 0) return false;
+    i += n;
+  }
+  return true;
+}
+}  // namespace
+
+std::string LabelDecoder::decode(std::string_view label, const SourceLocation& where) {
+  if (isUtf8(label) || !isLatin1Text(label)) {
+    requireTextLabel(label, where);  // UTF-8 passes; the rest is the error it was
+    return std::string(label);
+  }
+  std::string text = latin1ToUtf8(label);
+  if (converted_++ == 0) {
+    first_ = where;
+    firstOriginal_ = quoted(label);
+    firstConverted_ = text;
+  }
+  return text;
+}
+
+void LabelDecoder::addWarning(Warnings& warnings) const {
+  if (converted_ == 0) return;
+  std::string message = "the label " + firstOriginal_ + " is not UTF-8: read as Latin-1, '" + firstConverted_ + "'";
+  if (converted_ > 1)
+    message += " (and " + std::to_string(converted_ - 1) + " more label" + (converted_ > 2 ? "s" : "") +
+               " of this file)";
+  message += "; save the file as UTF-8 to be sure of its letters";
+  warnings.push_back({first_, message});
+}
+
 DigitizedPoint makePoint(const double* values, bool hasStylus, const ImportOptions& options,
                          SourceLocation where) {
   const int count = hasStylus ? 6 : 3;

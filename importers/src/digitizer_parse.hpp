@@ -62,6 +62,22 @@ std::string quoted(std::string_view token);
 // "not text" at `where`).
 void requireTextLabel(std::string_view label, const SourceLocation& where);
 
+// Label text of one file as UTF-8. UTF-8 is kept; text that is not UTF-8 but is Latin-1
+// (ISO 8859-1, what older Windows and Mac editors save: every byte from 0xA0 up a letter or
+// sign, as 0xFC for 'ü' in "Rückenkante") is converted; anything else is the Input error of
+// requireTextLabel. The file gets one warning for all its converted labels.
+class LabelDecoder {
+ public:
+  std::string decode(std::string_view label, const SourceLocation& where);
+  // "FILE:LINE: the label '...' is not UTF-8: read as Latin-1, 'Rückenkante' (and N more ...)".
+  void addWarning(Warnings& warnings) const;
+
+ private:
+  std::size_t converted_ = 0;
+  SourceLocation first_;
+  std::string firstOriginal_, firstConverted_;
+};
+
 // Checks and scales one point: every value finite, |scaled coordinate| <= maxAbsCoordinateMm.
 // `values` holds x y z and, when `hasStylus`, i j k.
 DigitizedPoint makePoint(const double* values, bool hasStylus, const ImportOptions& options,

@@ -131,6 +131,7 @@ DigitizedSession readMicroScribeText(std::istream& in, const std::string& source
   detail::requireNoNulBytes(bytes, sourceName);
   detail::LineReader lines(detail::skipByteOrderMark(bytes));
   TextSessionBuilder builder(sourceName, options);
+  detail::LabelDecoder labels;
 
   std::string_view line;
   while (lines.next(line)) {
@@ -144,8 +145,7 @@ DigitizedSession readMicroScribeText(std::istream& in, const std::string& source
     }
     const SourceLocation where{sourceName, lineNumber, 0};
     if (startsWithCommentMarker(body)) {
-      const std::string_view text = labelText(body);
-      detail::requireTextLabel(text, where);
+      const std::string text = labels.decode(labelText(body), where);
       if (text.empty()) builder.blankLine();
       else builder.label(text, lineNumber);
       continue;
@@ -163,9 +163,7 @@ DigitizedSession readMicroScribeText(std::istream& in, const std::string& source
     if (!detail::parseNumber(token, values[0], sep.semicolon)) {
       requireNotATypedNumber(token, sep.semicolon, where);
       // A non-numeric first word: the line names the next curve.
-      const std::string_view text = detail::trim(body);
-      detail::requireTextLabel(text, where);
-      builder.label(text, lineNumber);
+      builder.label(labels.decode(detail::trim(body), where), lineNumber);
       continue;
     }
     int count = 1;
@@ -181,7 +179,9 @@ DigitizedSession readMicroScribeText(std::istream& in, const std::string& source
       throwInputError(where, "expected 3 numbers (x y z) or 6 (x y z i j k), found " + std::to_string(count));
     builder.point(values, count == 6, lineNumber, lines.rest());
   }
-  return builder.finish(lines.lineNumber());
+  DigitizedSession session = builder.finish(lines.lineNumber());
+  labels.addWarning(session.warnings);
+  return session;
 }
 
 }  // namespace bodymodel

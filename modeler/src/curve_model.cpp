@@ -77,20 +77,28 @@ ClassifiedCurve classifyCurve(const DigitizedCurve& original, const CurveModelOp
 
 // ---- step 2: pick the rails ----------------------------------------------------------------
 
-// An open curve followed, in the same file, by an unlabelled one that goes on where it stopped
-// (within three of its point spacings): a blank line typed inside one curve. Said at that line
-// rather than as "a third rail".
+// A curve followed, in the same file, by an unlabelled open one that goes on where it stopped
+// (within three of its point spacings): a blank line typed inside one curve, a rail or a
+// section. Said at that line rather than as "a third rail".
 void requireNoSplitCurve(const std::vector<ClassifiedCurve>& work, const std::vector<std::size_t>& rails) {
-  for (std::size_t k = 0; k + 1 < rails.size(); ++k) {
-    const DigitizedCurve& a = work[rails[k]].curve;
-    const DigitizedCurve& b = work[rails[k + 1]].curve;
+  for (const std::size_t rail : rails) {
+    if (rail == 0) continue;
+    const DigitizedCurve& a = work[rail - 1].curve;
+    const DigitizedCurve& b = work[rail].curve;
     const SourceLocation& next = b.points.front().source;
     const bool unlabelled = b.source.file == next.file && b.source.line == next.line;
     if (!unlabelled || next.file != a.points.back().source.file || a.points.size() < 2) continue;
     const double spacing = polylineLength(a.points, false) / static_cast<double>(a.points.size() - 1);
     const double gap = (b.points.front().position - a.points.back().position).norm();
     if (gap > 3.0 * spacing) continue;
-    throwInputError({next.file, next.line > 1 ? next.line - 1 : next.line, 0},
+    const SourceLocation blankLine{next.file, next.line > 1 ? next.line - 1 : next.line, 0};
+    if (a.role == CurveRole::Section)
+      throwInputError(blankLine,
+                      fmt::format("a blank line splits section '{}' in two: its points go on at line {}, {:.2f} mm from "
+                                  "where they stopped, and a section is one closed loop; remove the blank line (a blank "
+                                  "line ends a curve)",
+                                  a.name, next.line, gap));
+    throwInputError(blankLine,
                     fmt::format("a blank line splits '{}' in two: the points go on at line {}, {:.2f} mm from where they "
                                 "stopped; remove the blank line (a blank line ends a curve), or name the next curve",
                                 a.name, next.line, gap));

@@ -14,6 +14,15 @@ DigitizedSession csv(const std::string& s, const ImportOptions& options = {}) {
 }
 Error csvError(const std::string& s) { return errorOf(&readCurveCsv, s, "bad.csv"); }
 
+TEST(CurveCsv, Latin1CurveNamesAreReadAsUtf8WithOneWarning) {
+  const DigitizedSession s = csv("curve,x,y,z,H\xF6he\nR\xFC""ckenkante,1,2,3,a\nR\xFC""ckenkante,4,5,6,b\n");
+  ASSERT_EQ(s.curves.size(), 1u);
+  EXPECT_EQ(s.curves[0].name, "R\xC3\xBC""ckenkante");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0].where.str(), "s.csv:1");  // the header's 'Höhe' comes first
+  EXPECT_NE(s.warnings[0].message.find("(and 1 more label of this file)"), std::string::npos) << s.warnings[0].message;
+}
+
 TEST(CurveCsv, ColumnsInAnyOrderAndCaseWithExtraColumns) {
   const DigitizedSession s = csv(
       "Z, note ,X,Curve,y\n"

@@ -130,7 +130,20 @@ TEST(MicroScribeTextErrors, NulBytes) {
 
 TEST(MicroScribeTextErrors, ControlBytesAndInvalidUtf8) {
   EXPECT_INPUT_ERROR(textError("1 2 3\n\x01\x02\x03garbage\n"), "bad.txt:2", "binary");
-  EXPECT_INPUT_ERROR(textError("1 2 3\n\xFF\xFE\xC3(\n"), "bad.txt:2", "not UTF-8");
+  // Neither UTF-8 nor Latin-1 (bytes 0x80-0x9F are control codes there); Latin-1 is read, below.
+  EXPECT_INPUT_ERROR(textError("1 2 3\n\x81\x8D\xC3(\n"), "bad.txt:2", "not UTF-8");
+}
+
+TEST(MicroScribeText, ALatin1LabelIsReadAsUtf8WithOneWarningAtItsLine) {
+  std::istringstream in("R\xFC""ckenkante\n1 2 3\n4 5 6\n\n# Bauchkante \xB1 0,5 mm\n7 8 9\n8 9 10\n");
+  const DigitizedSession s = readMicroScribeText(in, "latin1.txt");
+  ASSERT_EQ(s.curves.size(), 2u);
+  EXPECT_EQ(s.curves[0].name, "R\xC3\xBC""ckenkante");  // UTF-8 "Rückenkante"
+  EXPECT_EQ(s.curves[1].name, "Bauchkante \xC2\xB1 0,5 mm");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0].str(),
+            "latin1.txt:1: the label 'R\\xFCckenkante' is not UTF-8: read as Latin-1, 'R\xC3\xBC""ckenkante' (and 1 "
+            "more label of this file); save the file as UTF-8 to be sure of its letters");
 }
 
 TEST(MicroScribeTextErrors, WrongNumberCounts) {

@@ -253,3 +253,26 @@ TEST(CurveModelBadInput, ABlankLineThatSplitsARailIsNamedAtItsLine) {
   EXPECT_NE(e.find("synthetic.txt:" + std::to_string(tail.source.line - 1) + ": a blank line splits '" + name + "' in two"),
             std::string::npos) << e;
 }
+
+// A blank line typed inside a section: the labelled first half is a section, the rest an
+// unlabelled open curve; said at the blank line, not as "a third rail".
+TEST(CurveModelBadInput, ABlankLineThatSplitsASectionIsNamedAtItsLine) {
+  DigitizedSession s = makeSpindleSession();
+  std::size_t section = 0;
+  while (s.curves[section].role != CurveRole::Section && section + 1 < s.curves.size()) ++section;
+  ASSERT_EQ(s.curves[section].role, CurveRole::Section);
+  DigitizedCurve& whole = s.curves[section];
+  const std::size_t half = whole.points.size() / 2;
+  DigitizedCurve tail;
+  tail.points.assign(whole.points.begin() + static_cast<std::ptrdiff_t>(half), whole.points.end());
+  tail.source = tail.points.front().source;  // unlabelled: it starts with its first point
+  whole.points.resize(half);
+  const std::string name = whole.name;  // `whole` does not survive the insert
+  s.curves.insert(s.curves.begin() + static_cast<std::ptrdiff_t>(section) + 1, tail);
+  const std::string e = errorOf(s);
+  EXPECT_NE(e.find("synthetic.txt:" + std::to_string(tail.source.line - 1) + ": a blank line splits section '" + name +
+                   "' in two: its points go on at line " + std::to_string(tail.source.line)),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("a section is one closed loop; remove the blank line"), std::string::npos) << e;
+}
