@@ -135,6 +135,9 @@ BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const B
   const int threads = resolveThreads(options.threads);
   CurveModelOptions curveOptions = recipe.curves;
   curveOptions.threads = threads;
+  curveOptions.units = recipe.input.units;
+  if (const auto set = recipe.origins.find("input.units"); set != recipe.origins.end() && set->second.line > 0)
+    curveOptions.unitsSource = set->second;  // a recipe line; from the command line the session is named
   m.curves = clock.run("curves", [&] { return buildCurveSet(m.session, curveOptions); });
   m.warnings = m.curves.warnings;
   if (options.stopAfter != BuildStage::Curves) {

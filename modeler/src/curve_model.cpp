@@ -362,8 +362,7 @@ BodyFrameFit orientRails(ClassifiedCurve& dorsal, ClassifiedCurve& ventral, cons
   const BodyFrameFit frame = findBodyFrame(positions(dorsal.curve), positions(ventral.curve), o.snout);
   if (frame.reverseDorsal) std::reverse(dorsal.curve.points.begin(), dorsal.curve.points.end());
   if (frame.reverseVentral) std::reverse(ventral.curve.points.begin(), ventral.curve.points.end());
-  if (frame.lengthMm < 30.0 || frame.lengthMm > 3000.0)
-    warnings.push_back({firstSource, fmt::format("the body is {:.1f} mm long; are the units right (mm, cm or in)?", frame.lengthMm)});
+  requirePlausibleBodyLength(frame.lengthMm, o.units, o.unitsSource.empty() ? firstSource : o.unitsSource, o.plausibility);
   for (auto [gap, end] : {std::pair{frame.snoutGapMm, "snout"}, std::pair{frame.tailGapMm, "tail"}})
     if (gap > 2 * o.railContactMm)
       warnings.push_back({dorsal.curve.source, fmt::format("the rails end {:.2f} mm apart at the {}; expected them to meet", gap, end)});

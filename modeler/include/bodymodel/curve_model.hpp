@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bodymodel/curve.hpp"
+#include "bodymodel/plausibility.hpp"
 #include "bodymodel/curve_fit.hpp"
 
 namespace bodymodel {
@@ -42,6 +43,11 @@ struct CurveModelOptions {
   SnoutEnd snout = SnoutEnd::Auto;
   std::map<std::string, CurveRole> roles;  // curve name -> role, overriding names and shapes
   std::map<std::string, SourceLocation> roleSources;  // where each of `roles` was set, for errors
+  // The unit the files were declared in and where (a recipe line; empty: the session's first
+  // file), for the plausibility of the body length, checked as soon as the rails give it.
+  std::string units = "mm";
+  SourceLocation unitsSource;
+  PlausibilityOptions plausibility;
   int threads = 0;                    // curves faired at once: N >= 1, or 0 for one per hardware
                                       // thread; the result does not depend on it
   CurveFitOptions fit;
