@@ -21,6 +21,7 @@
 #include <TopoDS_Shell.hxx>
 
 #include <cctype>
+#include <chrono>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -119,11 +120,6 @@ CadValidation validate(const TopoDS_Shape& shape, const std::string& format, con
   v.closed = v.shells > 0 && v.closedShells == v.shells;
 
   v.valid = BRepCheck_Analyzer(shape).IsValid();
-  BRepAlgoAPI_Check check(shape, /*bTestSE=*/Standard_True, /*bTestSI=*/Standard_True);
-  v.booleanValid = check.IsValid();
-  std::map<std::string, std::size_t> findings;
-  for (const BOPAlgo_CheckResult& result : check.Result()) ++findings[statusName(result.GetCheckStatus())];
-  for (const auto& [name, count] : findings) v.booleanFindings.push_back(name + " x " + std::to_string(count));
 
   if (v.solids > 0) {
     GProp_GProps volume;
@@ -148,7 +144,18 @@ CadValidation validate(const TopoDS_Shape& shape, const std::string& format, con
   return v;
 }
 
-// The findings as bytes for the trip from the child.
+// BRepAlgoAPI_Check's findings, one "KIND x COUNT" per kind; empty when the shape passes.
+std::vector<std::string> booleanFindings(const TopoDS_Shape& shape, bool& valid) {
+  BRepAlgoAPI_Check check(shape, /*bTestSE=*/Standard_True, /*bTestSI=*/Standard_True);
+  valid = check.IsValid();
+  std::map<std::string, std::size_t> counts;
+  for (const BOPAlgo_CheckResult& result : check.Result()) ++counts[statusName(result.GetCheckStatus())];
+  std::vector<std::string> findings;
+  for (const auto& [name, count] : counts) findings.push_back(name + " x " + std::to_string(count));
+  return findings;
+}
+
+// The report as bytes for the trip from the child.
 void putText(std::string& out, const std::string& text) {
   put(out, static_cast<std::uint64_t>(text.size()));
   out += text;
@@ -165,31 +172,23 @@ std::string encode(const CadValidation& v) {
   std::string out;
   putText(out, v.format);
   for (const std::size_t n : {v.solids, v.shells, v.closedShells, v.faces, v.edges}) put(out, static_cast<std::uint64_t>(n));
-  for (const bool b : {v.closed, v.valid, v.booleanValid, v.volumeMm3.has_value()}) put(out, static_cast<std::uint8_t>(b));
+  for (const bool b : {v.closed, v.valid, v.volumeMm3.has_value()}) put(out, static_cast<std::uint8_t>(b));
   put(out, v.volumeMm3.value_or(0.0));
   put(out, v.areaMm2);
   put(out, v.boxMin);
   put(out, v.boxMax);
-  put(out, static_cast<std::uint64_t>(v.booleanFindings.size()));
-  for (const std::string& finding : v.booleanFindings) putText(out, finding);
   return out;
 }
 
 CadValidation decode(std::string_view in, const std::string& source) {
   CadValidation v;
   std::uint64_t counts[5] = {};
-  std::uint8_t flags[4] = {};
+  std::uint8_t flags[3] = {};
   double volume = 0.0;
-  std::uint64_t findings = 0;
   bool ok = takeText(in, v.format);
   for (std::uint64_t& n : counts) ok = ok && take(in, n);
   for (std::uint8_t& b : flags) ok = ok && take(in, b);
-  ok = ok && take(in, volume) && take(in, v.areaMm2) && take(in, v.boxMin) && take(in, v.boxMax) && take(in, findings);
-  for (std::uint64_t i = 0; ok && i < findings; ++i) {
-    std::string finding;
-    ok = takeText(in, finding);
-    v.booleanFindings.push_back(std::move(finding));
-  }
+  ok = ok && take(in, volume) && take(in, v.areaMm2) && take(in, v.boxMin) && take(in, v.boxMax);
   if (!ok || !in.empty())
     throw Error(ErrorKind::Internal, "the CAD reader's child sent a malformed report", SourceLocation{source, 0, 0});
   v.solids = counts[0];
@@ -199,9 +198,35 @@ CadValidation decode(std::string_view in, const std::string& source) {
   v.edges = counts[4];
   v.closed = flags[0] != 0;
   v.valid = flags[1] != 0;
-  v.booleanValid = flags[2] != 0;
-  if (flags[3] != 0) v.volumeMm3 = volume;
+  if (flags[2] != 0) v.volumeMm3 = volume;
   return v;
+}
+
+// The Boolean check's reply: the verdict byte, then the findings.
+std::string encodeFindings(bool valid, const std::vector<std::string>& findings) {
+  std::string out(1, valid ? '1' : '0');
+  for (const std::string& finding : findings) putText(out, finding);
+  return out;
+}
+
+void decodeFindings(std::string_view in, CadValidation& v, const std::string& source) {
+  if (in.empty()) throw Error(ErrorKind::Internal, "the Boolean check's child sent no verdict", SourceLocation{source, 0, 0});
+  v.booleanValid = in.front() == '1';
+  in.remove_prefix(1);
+  while (!in.empty()) {
+    std::string finding;
+    if (!takeText(in, finding))
+      throw Error(ErrorKind::Internal, "the Boolean check's child sent malformed findings", SourceLocation{source, 0, 0});
+    v.booleanFindings.push_back(std::move(finding));
+  }
+}
+
+std::string describeSeconds(std::chrono::milliseconds duration) {
+  const double seconds = static_cast<double>(duration.count()) / 1000.0;
+  std::string text = std::to_string(seconds);
+  text.erase(text.find_last_not_of('0') + 1);
+  if (text.back() == '.') text.pop_back();
+  return text + " s";
 }
 
 }  // namespace
@@ -224,18 +249,43 @@ CadValidation readCadValidation(const std::filesystem::path& path, const CadRead
                                "a valid " + format + " file with a solid or surfaces", options.timeout};
   // OCC's translators share process-wide state; the lock spans the fork (see digitizer_cad.cpp).
   const std::lock_guard<std::mutex> lock(occTranslatorMutex());
-  const std::string reply = detail::runInChild(
-      [&] {
-        try {
-          return encode(validate(readShape(path, format), format, source));
-        } catch (const Standard_Failure& failure) {
-          throwInputError(SourceLocation{source, 0, 0}, "cannot read the " + format + " file (" +
-                                                            std::string(failure.GetMessageString()) + "); expected " +
-                                                            read.expected);
-        }
-      },
-      read);
-  return decode(reply, source);
+  // Runs `work` on the file's shape, OCC's exceptions as input errors naming the file.
+  const auto onShape = [&](const auto& work) {
+    try {
+      return work(readShape(path, format));
+    } catch (const Standard_Failure& failure) {
+      throwInputError(SourceLocation{source, 0, 0}, "cannot read the " + format + " file (" +
+                                                        std::string(failure.GetMessageString()) + "); expected " +
+                                                        read.expected);
+    }
+  };
+  CadValidation v = decode(
+      detail::runInChild([&] { return onShape([&](const TopoDS_Shape& shape) { return encode(validate(shape, format, source)); }); },
+                         read),
+      source);
+  // The file reads: a Boolean check that crashes or runs too long is a finding, not an error.
+  detail::ChildRead check = read;
+  check.reader = "OpenCASCADE's Boolean check";
+  check.timeout = options.booleanCheckTimeout;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    decodeFindings(detail::runInChild(
+                       [&] {
+                         return onShape([](const TopoDS_Shape& shape) {
+                           bool valid = false;
+                           const std::vector<std::string> findings = booleanFindings(shape, valid);
+                           return encodeFindings(valid, findings);
+                         });
+                       },
+                       check),
+                   v, source);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::Input) throw;
+    v.booleanNote = std::chrono::steady_clock::now() - start >= options.booleanCheckTimeout
+                        ? "not finished within " + describeSeconds(options.booleanCheckTimeout)
+                        : "OpenCASCADE's check crashed";
+  }
+  return v;
 }
 
 }  // namespace bodymodel

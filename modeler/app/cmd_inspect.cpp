@@ -76,8 +76,11 @@ void printText(const std::string& file, const CadValidation& v) {
   fmt::print("  edges               {}\n", v.edges);
   fmt::print("  closed              {}\n", yesNo(v.closed));
   fmt::print("  valid               {} (BRepCheck_Analyzer)\n", yesNo(v.valid));
-  fmt::print("  boolean check       {} (BRepAlgoAPI_Check{}{})\n", yesNo(v.booleanValid),
-             v.booleanFindings.empty() ? "" : ": ", findingsText(v));
+  if (v.booleanValid)
+    fmt::print("  boolean check       {} (BRepAlgoAPI_Check{}{})\n", yesNo(*v.booleanValid),
+               v.booleanFindings.empty() ? "" : ": ", findingsText(v));
+  else
+    fmt::print("  boolean check       {} (BRepAlgoAPI_Check)\n", v.booleanNote);
   if (v.volumeMm3)
     fmt::print("  volume              {:.3f} mm³\n", *v.volumeMm3);
   else
@@ -97,8 +100,9 @@ nlohmann::ordered_json toJson(const std::string& file, const CadValidation& v) {
   j["edges"] = v.edges;
   j["closed"] = v.closed;
   j["valid"] = v.valid;
-  j["boolean_check_valid"] = v.booleanValid;
+  j["boolean_check_valid"] = v.booleanValid ? nlohmann::ordered_json(*v.booleanValid) : nullptr;
   j["boolean_check_findings"] = v.booleanFindings;
+  if (!v.booleanValid) j["boolean_check_note"] = v.booleanNote;
   j["volume_mm3"] = v.volumeMm3 ? nlohmann::ordered_json(*v.volumeMm3) : nullptr;
   j["area_mm2"] = v.areaMm2;
   j["bbox_min_mm"] = {v.boxMin.x(), v.boxMin.y(), v.boxMin.z()};

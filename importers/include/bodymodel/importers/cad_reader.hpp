@@ -25,8 +25,11 @@ struct CadValidation {
   // BRepCheck_Analyzer: the topology and geometry of every sub-shape are consistent.
   bool valid = false;
   // BRepAlgoAPI_Check: fit for Boolean operations (no self-intersection, no too small edge,
-  // ...); FreeCAD's shape.check(True) runs the same check.
-  bool booleanValid = false;
+  // ...); FreeCAD's shape.check(True) runs the same check. None when it did not finish:
+  // OpenCASCADE 7.6's face self-intersection test can run for many minutes on a closed
+  // B-spline face; booleanNote then says why.
+  std::optional<bool> booleanValid;
+  std::string booleanNote;                   // e.g. "not finished within 30 s"
   std::vector<std::string> booleanFindings;  // "SelfIntersect x 1", one per kind of finding
   std::optional<double> volumeMm3;           // of the solids; none when the file holds none
   double areaMm2 = 0.0;
@@ -38,6 +41,9 @@ struct CadReadOptions {
   // Reading and checking a body solid takes about a second; a file still being read after
   // this long is reported as damaged or too large.
   std::chrono::milliseconds timeout = std::chrono::seconds(120);
+  // The Boolean check runs in a child of its own: past this it is reported as not finished,
+  // and the rest of the report stands.
+  std::chrono::milliseconds booleanCheckTimeout = std::chrono::seconds(30);
 };
 
 // True for the names `inspect` reads as CAD files: .step, .stp, .igs, .iges in any case.
