@@ -82,7 +82,7 @@ void planSolid(std::vector<PlannedOutput>& plan, const BodyModel& m) {
   if (m.recipe.formats.count(OutputFormat::Step))
     plan.push_back({"surface.step",
                     json{{"path", "surface.step"}, {"kind", "surface"}, {"format", "step"}, {"volume_mm3", m.solid.volumeMm3}},
-                    kCadWork, [&m, cad](const fs::path& file) { writeStep(m.solid.solid, file, cad); }});
+                    kCadWork, [&m, cad](const fs::path& file) { writeStep(m.solid.exchangeSolid, file, cad); }});
   if (m.recipe.formats.count(OutputFormat::Iges))
     plan.push_back({"surface.igs",
                     json{{"path", "surface.igs"}, {"kind", "surface"}, {"format", "iges"}, {"volume_mm3", m.solid.volumeMm3}},

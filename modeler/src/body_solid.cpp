@@ -2,6 +2,7 @@
 
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeSolid.hxx>
+#include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepLib.hxx>
 #include <BRep_Builder.hxx>
@@ -57,6 +58,39 @@ VolumeAndArea integrate(const Geom_BSplineSurface& surface) {
   return r;
 }
 
+// Faces around in the exchange solid: two still leave OCC 7.6's check running for minutes on
+// some sessions; four passed on every session tried (the sample and 35 simulated ones).
+constexpr int kExchangeFacesAround = 4;
+constexpr double kSewingToleranceMm = 1e-6;  // the faces share their meridians exactly
+
+// The solid of `surface` bounded by kExchangeFacesAround faces, u in [k/n, (k+1)/n] each,
+// sewn along their common meridians. Each face has its own segment of the surface (the same
+// geometry, by knot insertion): the STEP writer writes a surface per face, and four copies of
+// the whole surface would make the file four times larger.
+TopoDS_Shape fourFaceSolid(const Handle(Geom_BSplineSurface)& surface) {
+  BRepBuilderAPI_Sewing sewing(kSewingToleranceMm);
+  const double u0 = surface->UKnot(surface->FirstUKnotIndex()), u1 = surface->UKnot(surface->LastUKnotIndex());
+  const double v0 = surface->VKnot(surface->FirstVKnotIndex()), v1 = surface->VKnot(surface->LastVKnotIndex());
+  for (int k = 0; k < kExchangeFacesAround; ++k) {
+    const double from = u0 + (u1 - u0) * k / kExchangeFacesAround, to = u0 + (u1 - u0) * (k + 1) / kExchangeFacesAround;
+    Handle(Geom_BSplineSurface) quarter = Handle(Geom_BSplineSurface)::DownCast(surface->Copy());
+    quarter->Segment(from, to, v0, v1);
+    BRepBuilderAPI_MakeFace face(quarter, 1e-6);
+    if (!face.IsDone()) throwGeometryError("cannot make a quarter face of the body surface");
+    sewing.Add(face.Face());
+  }
+  sewing.Perform();
+  TopExp_Explorer shells(sewing.SewedShape(), TopAbs_SHELL);
+  if (!shells.More()) throwGeometryError("the quarter faces of the body surface do not sew into a shell");
+  BRepBuilderAPI_MakeSolid makeSolid(TopoDS::Shell(shells.Current()));
+  if (!makeSolid.IsDone()) throwGeometryError("cannot make a solid of the quarter faces of the body surface");
+  TopoDS_Solid solid = makeSolid.Solid();
+  BRepLib::OrientClosedSolid(solid);
+  if (!BRepCheck_Analyzer(solid).IsValid())
+    throwGeometryError("the four-face body solid fails OpenCASCADE's validity check (BRepCheck_Analyzer)");
+  return solid;
+}
+
 }  // namespace
 
 BodySolid makeBodySolid(const Handle(Geom_BSplineSurface)& surface) {
@@ -84,6 +118,7 @@ BodySolid makeBodySolid(const Handle(Geom_BSplineSurface)& surface) {
     if (!BRepCheck_Analyzer(result.solid).IsValid())
       throwGeometryError("the body solid fails OpenCASCADE's validity check (BRepCheck_Analyzer)");
   }
+  result.exchangeSolid = fourFaceSolid(surface);
   const VolumeAndArea measured = integrate(*surface);
   result.volumeMm3 = measured.volume;
   result.areaMm2 = measured.area;

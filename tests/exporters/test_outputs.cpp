@@ -9,6 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include <BRepAlgoAPI_Check.hxx>
+#include <BRepCheck_Analyzer.hxx>
+#include <STEPControl_Reader.hxx>
+#include <TopExp_Explorer.hxx>
+
 #include "output_folder_support.hpp"
 #include "bodymodel/exporters/outputs.hpp"
 #include "bodymodel/importers/mesh_reader.hpp"
@@ -134,4 +139,23 @@ TEST(Outputs, AModelThatStoppedEarlyIsRefused) {
   const fs::path out = scratch("partial");
   EXPECT_THROW(writeOutputs(partial, out), Error);
   EXPECT_FALSE(fs::exists(out));
+}
+
+// The sample's surface.step read back passes what FreeCAD's shape.check(True) runs. Written
+// from the one-face solid it failed: OpenCASCADE 7.6 found a "self-intersection" 1.3e-7 mm
+// long at the pointed tail tip of the periodic face its reader rebuilds (docs/formats.md).
+TEST(Outputs, TheWrittenStepSolidPassesBRepAlgoApiCheck) {
+  const fs::path out = scratch("step_check");
+  writeOutputs(sample(), out);
+  STEPControl_Reader reader;
+  ASSERT_EQ(reader.ReadFile((out / "surface.step").c_str()), IFSelect_RetDone);
+  reader.TransferRoots();
+  const TopoDS_Shape shape = reader.OneShape();
+  int solids = 0;
+  for (TopExp_Explorer e(shape, TopAbs_SOLID); e.More(); e.Next()) ++solids;
+  EXPECT_EQ(solids, 1);
+  EXPECT_TRUE(BRepCheck_Analyzer(shape).IsValid());
+  BRepAlgoAPI_Check check(shape, /*bTestSE=*/Standard_True, /*bTestSI=*/Standard_True);
+  EXPECT_TRUE(check.IsValid()) << check.Result().Size() << " finding(s)";
+  fs::remove_all(out);
 }

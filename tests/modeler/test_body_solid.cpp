@@ -65,3 +65,26 @@ TEST(BodySolid, VolumeAndAreaAgreeWithOpenCascadesAdaptiveIntegration) {
   EXPECT_NEAR(solid.volumeMm3, volume.Mass(), 1e-6 * volume.Mass());
   EXPECT_NEAR(solid.areaMm2, area.Mass(), 1e-6 * area.Mass());
 }
+
+// The four-face copy written to STEP: the same solid, bounded by four quarter faces.
+TEST(BodySolid, TheExchangeSolidIsTheSameSolidInFourFaces) {
+  SimulateOptions o;
+  o.seed = 4;
+  const BodySolid solid = makeBodySolid(sweepSurface(buildCurveSet(simulateCast(o).session)).surface);
+  EXPECT_TRUE(BRepCheck_Analyzer(solid.exchangeSolid).IsValid());
+  int solids = 0, shells = 0, faces = 0;
+  for (TopExp_Explorer e(solid.exchangeSolid, TopAbs_SOLID); e.More(); e.Next()) ++solids;
+  for (TopExp_Explorer e(solid.exchangeSolid, TopAbs_SHELL); e.More(); e.Next()) {
+    ++shells;
+    EXPECT_TRUE(BRep_Tool::IsClosed(TopoDS::Shell(e.Current())));
+  }
+  for (TopExp_Explorer e(solid.exchangeSolid, TopAbs_FACE); e.More(); e.Next()) ++faces;
+  EXPECT_EQ(solids, 1);
+  EXPECT_EQ(shells, 1);
+  EXPECT_EQ(faces, 4);
+  GProp_GProps volume, area;
+  BRepGProp::VolumeProperties(solid.exchangeSolid, volume, 1e-8);
+  BRepGProp::SurfaceProperties(solid.exchangeSolid, area, 1e-8);
+  EXPECT_NEAR(volume.Mass(), solid.volumeMm3, 1e-6 * solid.volumeMm3);
+  EXPECT_NEAR(area.Mass(), solid.areaMm2, 1e-6 * solid.areaMm2);
+}
