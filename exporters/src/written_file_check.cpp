@@ -375,8 +375,8 @@ Mesh read3mf(const std::string& bytes, const fs::path& file) {
   const std::string_view text(xml);
   for (std::size_t at = text.find("<vertex "); at != std::string_view::npos; at = text.find("<vertex ", at + 1)) {
     const std::string_view element = text.substr(at, text.find("/>", at) - at);
-    mesh.vertices.emplace_back(attribute<float>(element, "x", file), attribute<float>(element, "y", file),
-                               attribute<float>(element, "z", file));
+    mesh.vertices.emplace_back(attribute<double>(element, "x", file), attribute<double>(element, "y", file),
+                               attribute<double>(element, "z", file));
   }
   for (std::size_t at = text.find("<triangle "); at != std::string_view::npos; at = text.find("<triangle ", at + 1)) {
     const std::string_view element = text.substr(at, text.find("/>", at) - at);
@@ -475,7 +475,8 @@ void expectSameMesh(const Mesh& written, const Mesh& mesh, const fs::path& file)
   const std::string ext = lowerExtension(file);
   const bool triangles = triangleFormat(ext);
   const bool indexed = ext != ".stl";
-  const bool tenDigits = ext == ".stl" && fileEnds(file, 5, 0).head == "solid";  // ASCII STL
+  // ASCII STL and 3MF write 10 significant digits of the double; the binary formats float32.
+  const bool tenDigits = ext == ".3mf" || (ext == ".stl" && fileEnds(file, 5, 0).head == "solid");
   const std::size_t expectedFaces = triangles ? mesh.triangleCount() : mesh.faces.size();
   const char* faceWord = triangles ? "triangles" : "faces";
   if (written.faces.size() != expectedFaces)

@@ -1,8 +1,8 @@
 // Property tests: many operators digitize the same body (simulate/operator_session.hpp), and
 // every session must build a valid print mesh within the fidelity floor of its body, or fail
 // with an input error that names a file and line. Bodies: the simulated species (always), the
-// real archerfish and bodies made from X-ray outlines of real fish (when ../shared/realdata is
-// there; skipped otherwise).
+// real archerfish and bodies made from X-ray outlines of real fish (real-fish data kept outside
+// the repository; skipped when it is absent).
 //
 // BODYMODEL_PROPERTY_SESSIONS sets the sessions per body (default 10; the CTest label
 // `property` runs 50). BODYMODEL_PROPERTY_KEEP=1 keeps the session folders (their paths are
