@@ -62,10 +62,24 @@ void runBuild(const BuildArguments& a) {
   BuildOptions options;
   options.threads = a.jobs;
   options.strict = a.strict;
+  options.requireValidPrintMesh = false;  // checked below, to keep what was made
   const BodyModel model = build(resolveRecipe(a.input), options, a.verbose ? &progress : nullptr);
   WriteOptions write;
   write.threads = a.jobs;
   write.force = a.force;
+  if (const auto problem = printMeshProblem(model)) {
+    // A print mesh that cannot be printed is no output; what was made goes beside it, so that
+    // the user can look at the fold (print.stl) and the figures (manifest.json).
+    namespace fs = std::filesystem;
+    const fs::path output = fs::weakly_canonical(fs::absolute(a.output));
+    std::string kept;
+    if (!output.filename().empty() && output.filename() != "." && output.filename() != "..") {
+      const fs::path failed = output.parent_path() / (output.filename().string() + ".failed");
+      writeOutputs(model, failed, write);
+      kept = fmt::format("; everything made is in {} to look at (print.stl shows where, manifest.json has the figures)", failed.string());
+    }
+    throw Error(ErrorKind::Geometry, *problem + kept + "; nothing was written to " + a.output, printMeshProblemSource(model));
+  }
   const auto files = writeOutputs(model, a.output, write);
   if (!a.quiet) printSummary(model, files.size(), a.output);
   // Quiet means no summary, not no warnings: those go to stderr.

@@ -72,12 +72,8 @@ void checkPrintTolerance(BodyModel& m, bool strict) {
                                          "{:.5f} mm (tolerances.print_mm)", p.max_chord_mm, p.tolerance_mm));
 }
 
-void requirePrintable(const MeshValidation& v) {
-  if (!v.closed || v.parts != 1 || v.degenerateFaces != 0 || v.selfIntersecting || !v.orientedOutward)
-    throw Error(ErrorKind::Internal,
-                fmt::format("the print mesh failed validation: closed {}, parts {}, degenerate faces {}, "
-                            "self-intersecting {}, outward {}",
-                            v.closed, v.parts, v.degenerateFaces, v.selfIntersecting, v.orientedOutward));
+void requirePrintable(const BodyModel& m) {
+  if (const auto problem = printMeshProblem(m)) throw Error(ErrorKind::Geometry, *problem, printMeshProblemSource(m));
 }
 
 GridMeshResult gridMesh(StageClock& clock, const Geom_BSplineSurface& surface, const GridMeshOptions& grid,
@@ -113,11 +109,45 @@ void buildMeshesAndSolid(BodyModel& m, StageClock& clock, int threads, bool requ
     throw;
   }
   sideTask.get();
-  if (requireValidPrint) requirePrintable(m.print.validation);
+  if (requireValidPrint) requirePrintable(m);
   checkPrintTolerance(m, strict);
 }
 
 }  // namespace
+
+SourceLocation printMeshProblemSource(const BodyModel& m) {
+  const MeshValidation& v = m.print.validation;
+  if (!v.selfIntersectionAt || m.curves.sections.empty()) return {};
+  const auto nearest = std::min_element(m.curves.sections.begin(), m.curves.sections.end(), [&](const auto& a, const auto& b) {
+    return std::abs(a.stationMm - v.selfIntersectionAt->x()) < std::abs(b.stationMm - v.selfIntersectionAt->x());
+  });
+  return nearest->source;
+}
+
+std::optional<std::string> printMeshProblem(const BodyModel& m) {
+  const MeshValidation& v = m.print.validation;
+  if (v.closed && v.parts == 1 && v.degenerateFaces == 0 && !v.selfIntersecting && v.orientedOutward) return std::nullopt;
+  std::string where;
+  if (v.selfIntersecting && v.selfIntersectionAt) {
+    // The angle around the body axis through the centroid of the print mesh's vertices within
+    // 1 mm of that station: 0° dorsal, 90° the fish's right (+y), 180° ventral.
+    const Eigen::Vector3d p = *v.selfIntersectionAt;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (const auto& q : m.print.mesh.mesh.vertices)
+      if (std::abs(q.x() - p.x()) < 1.0) centre += q, ++count;
+    if (count > 0) centre /= count;
+    double angle = std::atan2(p.y() - centre.y(), p.z() - centre.z()) * 180.0 / M_PI;
+    if (angle < 0.0) angle += 360.0;
+    const SourceLocation section = printMeshProblemSource(m);
+    where = fmt::format(": it intersects itself near x = {:.2f} mm of the body's {:.2f} mm, {:.0f}° around the body (0° dorsal, "
+                        "90° the fish's right, 180° ventral); the surface folds there{}",
+                        p.x(), m.curves.bodyLengthMm, angle,
+                        section.empty() ? std::string() : fmt::format(", next to the section at {}", section.str()));
+  }
+  return fmt::format("the print mesh cannot be printed{} (closed {}, parts {}, degenerate faces {}, self-intersecting {}, outward {})",
+                     where, v.closed, v.parts, v.degenerateFaces, v.selfIntersecting, v.orientedOutward);
+}
 
 double BodyModel::timing(std::string_view stage) const {
   for (const auto& t : timings)

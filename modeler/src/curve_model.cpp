@@ -368,9 +368,36 @@ RailChoice pickRails(std::vector<ClassifiedCurve>& work, const CurveModelOptions
   return choice;
 }
 
-BodyFrameFit orientRails(ClassifiedCurve& dorsal, ClassifiedCurve& ventral, const CurveModelOptions& o,
-                         const SourceLocation& firstSource, Warnings& warnings) {
-  const BodyFrameFit frame = findBodyFrame(positions(dorsal.curve), positions(ventral.curve), o.snout);
+// With the snout found by the height profile: +1 when the numbers in the sections' names grow
+// from that snout toward the tail, -1 when they grow the other way, 0 when fewer than three
+// sections are numbered or the numbers do not say.
+int sectionNumberDirection(const BodyFrameFit& frame, const std::vector<const ClassifiedCurve*>& sections) {
+  std::vector<std::pair<double, long>> byX;  // (station x in the frame, number)
+  for (const ClassifiedCurve* c : sections) {
+    const long number = nameNumber(c->curve.name);
+    if (number < 0 || c->curve.points.empty()) continue;
+    Point3 centre = Point3::Zero();
+    for (const auto& p : c->curve.points) centre += p.position;
+    byX.emplace_back((frame.digitizerToBody * (centre / static_cast<double>(c->curve.points.size()))).x(), number);
+  }
+  if (byX.size() < 3) return 0;
+  std::sort(byX.begin(), byX.end());
+  int up = 0, down = 0;
+  for (std::size_t k = 1; k < byX.size(); ++k) (byX[k].second > byX[k - 1].second ? up : down) += 1;
+  return up > 2 * down ? 1 : down > 2 * up ? -1 : 0;
+}
+
+BodyFrameFit orientRails(ClassifiedCurve& dorsal, ClassifiedCurve& ventral, const std::vector<const ClassifiedCurve*>& sections,
+                         const CurveModelOptions& o, const SourceLocation& firstSource, Warnings& warnings) {
+  BodyFrameFit frame = findBodyFrame(positions(dorsal.curve), positions(ventral.curve), o.snout);
+  // The tallest part of most fish lies nearer the snout, but not of all (an archerfish's lies
+  // at 0.64 of its length): sections numbered from the snout, as the names say, outvote it.
+  if (o.snout == SnoutEnd::Auto && sectionNumberDirection(frame, sections) < 0) {
+    frame = findBodyFrame(positions(dorsal.curve), positions(ventral.curve), frame.reverseDorsal ? SnoutEnd::RailStart : SnoutEnd::RailEnd);
+    warnings.push_back({dorsal.curve.source, "the snout is taken at the end where the section numbers start (section names "
+                                             "are numbered from the snout), not at the end nearer the tallest part of the body; "
+                                             "set input.snout (rail-start or rail-end) to choose"});
+  }
   if (frame.reverseDorsal) std::reverse(dorsal.curve.points.begin(), dorsal.curve.points.end());
   if (frame.reverseVentral) std::reverse(ventral.curve.points.begin(), ventral.curve.points.end());
   requirePlausibleBodyLength(frame.lengthMm, o.units, o.unitsSource.empty() ? firstSource : o.unitsSource, o.plausibility);
@@ -546,7 +573,9 @@ CurveSet buildCurveSet(const DigitizedSession& session, const CurveModelOptions&
   ClassifiedCurves classified = classifyCurves(session, o, set.warnings);
   std::vector<ClassifiedCurve>& curves = classified.curves;
   const RailChoice rails = pickRails(curves, o, classified.firstSource, set.warnings);
-  const BodyFrameFit frame = orientRails(curves[rails.dorsal], curves[rails.ventral], o, classified.firstSource, set.warnings);
+  std::vector<const ClassifiedCurve*> sectionCurves;
+  for (std::size_t k : rails.sections) sectionCurves.push_back(&curves[k]);
+  const BodyFrameFit frame = orientRails(curves[rails.dorsal], curves[rails.ventral], sectionCurves, o, classified.firstSource, set.warnings);
   set.digitizerToBody = frame.digitizerToBody;
   set.bodyLengthMm = frame.lengthMm;
   // Each rail, then each section, is faired on its own: on several threads, each into its own

@@ -43,9 +43,11 @@ RailChoice pickRails(std::vector<ClassifiedCurve>& curves, const CurveModelOptio
                      Warnings& warnings);
 
 // Step 3: finds the body frame from the two rails (digitizer frame) and reverses their points
-// where needed so that both run snout -> tail. Warns about a body length that suggests wrong
-// units and about rail ends that do not meet.
-BodyFrameFit orientRails(ClassifiedCurve& dorsal, ClassifiedCurve& ventral, const CurveModelOptions& options,
+// where needed so that both run snout -> tail. With the snout on auto, sections numbered the
+// other way from the height profile's snout turn it round (a warning says so). Warns about
+// rail ends that do not meet; a body length implausible for the units is an error.
+BodyFrameFit orientRails(ClassifiedCurve& dorsal, ClassifiedCurve& ventral, const std::vector<const ClassifiedCurve*>& sections,
+                         const CurveModelOptions& options,
                          const SourceLocation& firstSource, Warnings& warnings);
 
 // Step 4: the curve's points taken into the body frame and faired (periodic when closed).

@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <optional>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -185,6 +186,22 @@ bool anySelfIntersection(const FaceList& faces, const SurfaceMesh& sm) {
   return !faces.empty() && PMP::does_self_intersect<CGAL::Sequential_tag>(faces, sm);
 }
 
+// Where a mesh that does intersect itself does: the centroid of the first face of the first
+// pair CGAL reports (only on a mesh already found to intersect, so its cost does not matter).
+std::optional<Eigen::Vector3d> firstSelfIntersection(const SurfaceMesh& sm) {
+  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
+  PMP::self_intersections<CGAL::Sequential_tag>(sm, std::back_inserter(pairs));
+  if (pairs.empty()) return std::nullopt;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int corners = 0;
+  for (auto v : CGAL::vertices_around_face(sm.halfedge(pairs.front().first), sm)) {
+    const CgalPoint& p = sm.point(v);
+    sum += Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    ++corners;
+  }
+  return sum / std::max(corners, 1);
+}
+
 // The non-degenerate triangles intersect each other anywhere but in shared vertices/edges.
 // (Degenerate triangles are left out: CGAL would report each as intersecting itself, and
 // they are counted separately.)
@@ -282,6 +299,7 @@ void analyseWithCgal(const Mesh& mesh, const MeshValidationOptions& options, Mes
   if (options.checkSelfIntersections) {
     out.selfIntersectionsChecked = true;
     out.selfIntersecting = selfIntersects(sm, resolveThreads(options.threads));
+    if (out.selfIntersecting) out.selfIntersectionAt = firstSelfIntersection(sm);
   }
 }
 

@@ -276,3 +276,28 @@ TEST(CurveModelBadInput, ABlankLineThatSplitsASectionIsNamedAtItsLine) {
       << e;
   EXPECT_NE(e.find("a section is one closed loop; remove the blank line"), std::string::npos) << e;
 }
+
+// The height profile puts the snout at the end nearer the tallest part (true of most fish, not
+// of an archerfish); sections numbered from the snout the other way turn the frame round, and
+// a warning says so.
+TEST(CurveModel, SectionNumbersOutvoteTheHeightProfileForTheSnout) {
+  SyntheticOptions so;
+  so.pose = somePose();
+  DigitizedSession s = makeSpindleSession(so);
+  const CurveSet asNamed = buildCurveSet(s);
+  std::vector<std::string> names;
+  for (const auto& c : s.curves)
+    if (c.role == CurveRole::Section) names.push_back(c.name);
+  std::size_t k = names.size();
+  for (auto& c : s.curves)
+    if (c.role == CurveRole::Section) c.name = names[--k];  // numbered from the other end
+  const CurveSet turned = buildCurveSet(s);
+  // The same body, its x axis reversed: the snout of one is the tail of the other.
+  const Eigen::Isometry3d between = turned.digitizerToBody * asNamed.digitizerToBody.inverse();
+  EXPECT_NEAR((between * Point3(0, 0, 0)).x(), asNamed.bodyLengthMm, 1e-6);
+  EXPECT_NEAR(between.linear()(0, 0), -1.0, 1e-9);
+  bool warned = false;
+  for (const auto& w : turned.warnings) warned |= w.message.find("section numbers start") != std::string::npos;
+  EXPECT_TRUE(warned);
+  for (const auto& w : asNamed.warnings) EXPECT_EQ(w.message.find("section numbers start"), std::string::npos) << w.str();
+}

@@ -150,7 +150,10 @@ TEST(MeshValidation, SelfIntersectionIsFoundAndCanBeSwitchedOff) {
   EXPECT_TRUE(v.closed);
   EXPECT_TRUE(v.selfIntersectionsChecked);
   EXPECT_TRUE(v.selfIntersecting);
+  ASSERT_TRUE(v.selfIntersectionAt);  // a face of a crossing pair: both cubes span 5..10 on every axis
+  EXPECT_TRUE((v.selfIntersectionAt->array() >= 0.0).all() && (v.selfIntersectionAt->array() <= 15.0).all());
   EXPECT_FALSE(validateMesh(cubeMesh(10.0)).selfIntersecting);
+  EXPECT_FALSE(validateMesh(cubeMesh(10.0)).selfIntersectionAt);
 
   MeshValidationOptions fast;
   fast.checkSelfIntersections = false;

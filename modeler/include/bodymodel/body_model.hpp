@@ -12,6 +12,7 @@
 // (bodymodel/exporters/outputs.hpp). Every stage's result and diagnostics stay in the
 // returned BodyModel, so a tracker or a notebook takes what it needs from it.
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -89,5 +90,14 @@ struct BodyModel {
 // name the file:line they come from; nothing is written anywhere.
 BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const BuildOptions& options = {},
                          ProgressSink* progress = nullptr);
+
+// Why the model's print mesh cannot be printed (not closed, more than one part, degenerate
+// faces, self-intersecting, not outward), and where it intersects itself (station x and the
+// angle around the body); empty when it can. With requireValidPrintMesh a build throws this as
+// a Geometry error; without, the caller decides (the program keeps everything in a
+// `.failed` folder beside the output to look at).
+std::optional<std::string> printMeshProblem(const BodyModel& model);
+// The section nearest to where the print mesh intersects itself (its label line), or empty.
+SourceLocation printMeshProblemSource(const BodyModel& model);
 
 }  // namespace bodymodel

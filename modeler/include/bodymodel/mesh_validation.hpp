@@ -45,6 +45,7 @@ struct MeshValidation {
   std::size_t degenerateFaces = 0;
   bool selfIntersectionsChecked = false;
   bool selfIntersecting = false;        // meaningful only when selfIntersectionsChecked
+  std::optional<Eigen::Vector3d> selfIntersectionAt;  // mm: a point of the first intersecting pair, when selfIntersecting
   std::optional<double> volume;         // mm³, enclosed volume (≥ 0); only when closed
   double signedVolume = 0.0;            // mm³, with the faces as oriented (origin-dependent if open)
   double area = 0.0;                    // mm²
