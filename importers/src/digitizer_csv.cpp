@@ -9,21 +9,12 @@
 
 #include "bodymodel/importers/digitizer.hpp"
 #include "digitizer_parse.hpp"
+#include "bodymodel/importers/text_tokens.hpp"
 
 namespace bodymodel {
 namespace {
 
 constexpr const char* kExpectedHeader = "a header row naming at least the columns curve,x,y,z";
-
-// The field delimiter the header uses: ';' (then ',' is a decimal comma), tab, or ','.
-char detectDelimiter(std::string_view header) {
-  const auto semicolons = std::count(header.begin(), header.end(), ';');
-  const auto tabs = std::count(header.begin(), header.end(), '\t');
-  const auto commas = std::count(header.begin(), header.end(), ',');
-  if (semicolons > commas && semicolons >= tabs) return ';';
-  if (tabs > commas) return '\t';
-  return ',';
-}
 
 // Splits one row into fields (trimmed; "double quoted" fields may hold the delimiter and "").
 // False when a quote is not closed.
@@ -95,7 +86,7 @@ DigitizedSession readCurveCsv(std::istream& in, const std::string& sourceName, c
   const SourceLocation headerWhere{sourceName, headerLine, 0};
   detail::LabelDecoder labels;
   const std::string headerText = labels.decode(line, headerWhere);
-  const char delimiter = detectDelimiter(headerText);
+  const char delimiter = detectCsvDelimiter(headerText);
   std::vector<std::string> fields;
   if (!splitRow(headerText, delimiter, fields)) throwInputError(headerWhere, "unclosed quote in the header; expected " + std::string(kExpectedHeader));
   const std::vector<std::string> header = fields;

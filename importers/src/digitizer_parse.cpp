@@ -1,5 +1,7 @@
 #include "digitizer_parse.hpp"
 
+#include "bodymodel/importers/text_tokens.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -96,22 +98,7 @@ bool parseNumber(std::string_view token, double& value, bool decimalComma) {
   return result.ec == std::errc();
 }
 
-std::string quoted(std::string_view token) {
-  constexpr std::size_t kMax = 40;
-  std::string out = "'";
-  for (std::size_t i = 0; i < token.size() && i < kMax; ++i) {
-    const auto c = static_cast<unsigned char>(token[i]);
-    if (c < 0x20 || c >= 0x7F) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02X", c);
-      out += hex;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (token.size() > kMax) out += "...";
-  return out + "'";
-}
+std::string quoted(std::string_view token) { return quotedToken(token); }
 
 namespace {
 // Length of the UTF-8 sequence starting at s[i], or 0 when it is not valid UTF-8.

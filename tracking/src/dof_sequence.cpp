@@ -1,6 +1,8 @@
 // The DOF sequence CSV: a header naming field or time and the 8 DOF, then one key per row.
 #include "bodymodel/tracking/dof_sequence.hpp"
 
+#include "bodymodel/importers/text_tokens.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -49,24 +51,6 @@ std::string lowercase(std::string_view s) {
   return out;
 }
 
-// `token` for an error message: control and non-ASCII bytes escaped, long tokens cut.
-std::string quotedToken(std::string_view token) {
-  constexpr std::size_t kMax = 40;
-  std::string out = "'";
-  for (std::size_t i = 0; i < token.size() && i < kMax; ++i) {
-    const auto c = static_cast<unsigned char>(token[i]);
-    if (c < 0x20 || c >= 0x7F) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02X", c);
-      out += hex;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (token.size() > kMax) out += "...";
-  return out + "'";
-}
-
 // The shortest text that reads back as `value`.
 std::string fieldText(double value) {
   char text[32];
@@ -93,16 +77,6 @@ class Lines {
   std::string_view rest_;
   std::size_t number_ = 0;
 };
-
-// The delimiter the header uses: ';' (then ',' is a decimal comma), tab, or ','.
-char detectDelimiter(std::string_view header) {
-  const auto semicolons = std::count(header.begin(), header.end(), ';');
-  const auto tabs = std::count(header.begin(), header.end(), '\t');
-  const auto commas = std::count(header.begin(), header.end(), ',');
-  if (semicolons > commas && semicolons >= tabs) return ';';
-  if (tabs > commas) return '\t';
-  return ',';
-}
 
 // Splits a row into trimmed fields; a "double quoted" field may hold the delimiter and "".
 // False when a quote is not closed.
@@ -299,7 +273,7 @@ DofSequence readDofSequence(std::istream& in, const std::string& sourceName, dou
 
   const std::size_t headerLine = lines.number();
   const SourceLocation headerWhere{sourceName, headerLine, 0};
-  const char delimiter = detectDelimiter(line);
+  const char delimiter = detectCsvDelimiter(line);
   const bool decimalComma = delimiter == ';';
   std::vector<std::string> header;
   if (!splitRow(line, delimiter, header)) throwInputError(headerWhere, "unclosed quote, or text after a closing quote, in the header");
