@@ -12,6 +12,18 @@
 
 namespace bodymodel::test {
 
+// A file's bytes ("" when it cannot be read).
+inline std::string fileBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Writes `text` to p, making its folder.
+inline void putFile(const std::filesystem::path& p, const std::string& text) {
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
 // temp/bodymodel_<suite>_<name>_<pid>, removed first.
 inline std::filesystem::path scratchPath(const std::string& suite, const std::string& name) {
   const std::filesystem::path p =
@@ -30,10 +42,7 @@ inline const nlohmann::json* manifestOutput(const nlohmann::json& manifest, cons
 // Expects every file of folder `a` but manifest.json (which carries timings) to have the same
 // bytes in folder `b`; returns how many files were compared.
 inline std::size_t expectSameFilesButManifest(const std::filesystem::path& a, const std::filesystem::path& b) {
-  const auto bytes = [](const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
+  const auto bytes = fileBytes;
   std::size_t compared = 0;
   for (const auto& entry : std::filesystem::directory_iterator(a)) {
     const std::string name = entry.path().filename().string();

@@ -24,17 +24,8 @@ namespace {
 
 using Files = std::map<std::string, std::string>;  // relative path → bytes
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void put(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
+std::string read(const fs::path& p) { return test::fileBytes(p); }
+void put(const fs::path& p, const std::string& text) { test::putFile(p, text); }
 
 Files filesIn(const fs::path& folder) {
   Files files;

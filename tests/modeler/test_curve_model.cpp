@@ -20,6 +20,23 @@ Eigen::Isometry3d somePose() {
   return pose;
 }
 
+// The first curve of `role` cut in two as a blank line in its points would: the second half
+// becomes an unlabelled curve of its own. Returns the curve's name and the second half.
+std::pair<std::string, DigitizedCurve> splitByABlankLine(DigitizedSession& s, CurveRole role) {
+  std::size_t k = 0;
+  while (s.curves[k].role != role && k + 1 < s.curves.size()) ++k;
+  EXPECT_EQ(s.curves[k].role, role);
+  DigitizedCurve& whole = s.curves[k];
+  const std::size_t half = whole.points.size() / 2;
+  DigitizedCurve tail;
+  tail.points.assign(whole.points.begin() + static_cast<std::ptrdiff_t>(half), whole.points.end());
+  tail.source = tail.points.front().source;  // unlabelled: it starts with its first point
+  whole.points.resize(half);
+  const std::string name = whole.name;  // `whole` does not survive the insert
+  s.curves.insert(s.curves.begin() + static_cast<std::ptrdiff_t>(k) + 1, tail);
+  return {name, tail};
+}
+
 std::string errorOf(const DigitizedSession& s, const CurveModelOptions& o = {}) {
   try {
     buildCurveSet(s, o);
@@ -239,16 +256,7 @@ TEST(CurveModelBadInput, ASectionPastedTwiceNamesBothCopies) {
 // A blank line typed inside a rail: said at that line, not as "a third rail".
 TEST(CurveModelBadInput, ABlankLineThatSplitsARailIsNamedAtItsLine) {
   DigitizedSession s = makeSpindleSession();
-  std::size_t rail = 0;
-  while (s.curves[rail].role != CurveRole::DorsalRail && rail + 1 < s.curves.size()) ++rail;
-  DigitizedCurve& whole = s.curves[rail];
-  const std::size_t half = whole.points.size() / 2;
-  DigitizedCurve tail;
-  tail.points.assign(whole.points.begin() + static_cast<std::ptrdiff_t>(half), whole.points.end());
-  tail.source = tail.points.front().source;  // unlabelled: it starts with its first point
-  whole.points.resize(half);
-  const std::string name = whole.name;  // `whole` does not survive the insert
-  s.curves.insert(s.curves.begin() + static_cast<std::ptrdiff_t>(rail) + 1, tail);
+  const auto [name, tail] = splitByABlankLine(s, CurveRole::DorsalRail);
   const std::string e = errorOf(s);
   EXPECT_NE(e.find("synthetic.txt:" + std::to_string(tail.source.line - 1) + ": a blank line splits '" + name + "' in two"),
             std::string::npos) << e;
@@ -258,17 +266,7 @@ TEST(CurveModelBadInput, ABlankLineThatSplitsARailIsNamedAtItsLine) {
 // unlabelled open curve; said at the blank line, not as "a third rail".
 TEST(CurveModelBadInput, ABlankLineThatSplitsASectionIsNamedAtItsLine) {
   DigitizedSession s = makeSpindleSession();
-  std::size_t section = 0;
-  while (s.curves[section].role != CurveRole::Section && section + 1 < s.curves.size()) ++section;
-  ASSERT_EQ(s.curves[section].role, CurveRole::Section);
-  DigitizedCurve& whole = s.curves[section];
-  const std::size_t half = whole.points.size() / 2;
-  DigitizedCurve tail;
-  tail.points.assign(whole.points.begin() + static_cast<std::ptrdiff_t>(half), whole.points.end());
-  tail.source = tail.points.front().source;  // unlabelled: it starts with its first point
-  whole.points.resize(half);
-  const std::string name = whole.name;  // `whole` does not survive the insert
-  s.curves.insert(s.curves.begin() + static_cast<std::ptrdiff_t>(section) + 1, tail);
+  const auto [name, tail] = splitByABlankLine(s, CurveRole::Section);
   const std::string e = errorOf(s);
   EXPECT_NE(e.find("synthetic.txt:" + std::to_string(tail.source.line - 1) + ": a blank line splits section '" + name +
                    "' in two: its points go on at line " + std::to_string(tail.source.line)),
