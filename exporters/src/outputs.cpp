@@ -236,6 +236,7 @@ json qualityJson(const BodyModel& m) {
   q["surface_to_swept_grid_max_mm"] = m.surface.gridFitMaxMm;
   q["surface_tolerance_mm"] = m.surface.toleranceMm;
   q["surface_within_tolerance"] = m.surface.withinTolerance();
+  q["surface_beyond_rails_mm"] = m.surface.beyondRailsMm;
   json curves = json::array();
   for (const auto& c : raw.curves)
     curves.push_back({{"curve", c.curve}, {"role", toString(c.role)}, {"points", c.points}, {"rms_mm", c.rmsMm}, {"max_mm", c.maxMm}});

@@ -55,6 +55,16 @@ void toleranceMissed(BodyModel& m, bool strict, const std::string& what) {
   m.warnings.push_back({{}, what});
 }
 
+// The surface must stay inside the rails' span: past it, it bulges ahead of the snout or
+// behind the tail tip (a fold at a pole).
+void checkSurfaceSpan(BodyModel& m, bool strict) {
+  const BodySurface& s = m.surface;
+  if (s.beyondRailsMm <= s.toleranceMm) return;
+  toleranceMissed(m, strict, fmt::format("the surface reaches {:.3f} mm past the rails' span along the body, over the tolerance of "
+                                         "{:.3f} mm (tolerances.surface_mm): it bulges beyond the snout or the tail tip; a section "
+                                         "closer to that end holds it in", s.beyondRailsMm, s.toleranceMm));
+}
+
 void checkSurfaceTolerance(BodyModel& m, bool strict) {
   const BodySurface& s = m.surface;
   if (s.withinTolerance()) return;
@@ -178,6 +188,7 @@ BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const B
     sweepOptions.measurePoints = options.stopAfter == BuildStage::Sweep;
     m.surface = clock.run("sweep", [&] { return sweepSurface(m.curves, sweepOptions); });
     checkSurfaceTolerance(m, options.strict);
+    checkSurfaceSpan(m, options.strict);
     if (options.stopAfter == BuildStage::All)
       buildMeshesAndSolid(m, clock, threads, options.requireValidPrintMesh, options.strict);
   }

@@ -184,14 +184,15 @@ Frame frameAt(const RailPair& rails, double v) {
   tangent -= tangent.dot(f.ez) * f.ez;
   // At a blunt end the rails run almost straight at each other: the midline's tangent is then
   // nearly along e_z, and what is left of it can point anywhere (even back toward the snout,
-  // which mirrors the ring). Where it leaves the body axis (+x of the body frame) by more than
-  // 45°, e_x blends into the axis, reaching it at 90°.
+  // which mirrors the ring, or tilts it so far that it bulges past the tip). Where it leaves the
+  // body axis (+x of the body frame) by more than 20°, e_x blends into the axis, reaching it at
+  // 45°; a bent cast's midline stays well within 20° of its axis.
   Point3 axis = Point3::UnitX() - f.ez.x() * f.ez;
   axis = axis.norm() > 1e-12 ? Point3(axis.normalized()) : Point3::UnitX();
   f.ex = tangent.norm() > 1e-12 ? Point3(tangent.normalized()) : axis;
-  const double limit = std::cos(M_PI / 4), c = f.ex.dot(axis);
+  const double limit = std::cos(M_PI / 9), axial = std::cos(M_PI / 4), c = f.ex.dot(axis);
   if (c < limit) {
-    const double t = std::max(0.0, c) / limit, s = t * t * (3.0 - 2.0 * t);
+    const double t = std::clamp((c - axial) / (limit - axial), 0.0, 1.0), s = t * t * (3.0 - 2.0 * t);
     const Point3 blended = s * f.ex + (1.0 - s) * axis;
     f.ex = blended.norm() > 1e-12 ? Point3(blended.normalized()) : axis;
   }
@@ -368,6 +369,26 @@ double curveDeviation(const Geom_BSplineSurface& surface, const CompatibleSectio
   return curveMax;
 }
 
+// How far the surface reaches past the x span of the faired rails (0 when it stays inside):
+// dense samples around and along, densest at the poles where a fold would push it out.
+double beyondRails(const Geom_BSplineSurface& surface, const CurveSet& set) {
+  double railMin = 1e300, railMax = -1e300;
+  for (const FairedCurve* rail : {&set.dorsalRail, &set.ventralRail})
+    for (int i = 0; i <= 2000; ++i) {
+      const double x = rail->curve->Value(i / 2000.0).X();
+      railMin = std::min(railMin, x), railMax = std::max(railMax, x);
+    }
+  double surfaceMin = 1e300, surfaceMax = -1e300;
+  for (int j = 0; j <= 400; ++j) {
+    const double t = j / 400.0, v = 0.5 * (1.0 - std::cos(M_PI * t));  // cosine spacing: dense at the poles
+    for (int i = 0; i < 64; ++i) {
+      const double x = surface.Value(i / 64.0, v).X();
+      surfaceMin = std::min(surfaceMin, x), surfaceMax = std::max(surfaceMax, x);
+    }
+  }
+  return std::max({0.0, railMin - surfaceMin, surfaceMax - railMax});
+}
+
 }  // namespace detail
 
 BodySurface sweepSurface(const CurveSet& set, const SweepOptions& o) {
@@ -386,6 +407,7 @@ BodySurface sweepSurface(const CurveSet& set, const SweepOptions& o) {
   result.gridFitMaxMm = fit.gridFitMaxMm;
   result.toleranceMm = o.toleranceMm;
   result.curveMaxMm = curveDeviation(*result.surface, sections, result.stations, grid.us, rails);
+  result.beyondRailsMm = beyondRails(*result.surface, set);
   if (o.measurePoints) result.raw = measureDeviation(*result.surface, set);
   return result;
 }

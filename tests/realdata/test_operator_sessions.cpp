@@ -9,6 +9,7 @@
 // printed) to look at a failure with `bodymodel check`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -103,7 +104,7 @@ TEST_P(OperatorSessions, EveryOperatorBuildsWithinTheFloorOrGetsAnInputError) {
   const int sessions = sessionsPerBody();
   const fs::path root = fs::temp_directory_path() / ("bodymodel-operators-" + body->name + "-" + std::to_string(::getpid()));
   int built = 0, inputErrors = 0;
-  double worstRms = 0.0, worstHausdorff = 0.0, length = 0.0;
+  double worstRms = 0.0, worstHausdorff = 0.0, length = 0.0, worstBulge = 0.0;
   std::string worstRmsSession, worstHausdorffSession;
   for (int seed = 1; seed <= sessions; ++seed) {
     const OperatorSession s = digitizeLikeAnOperator(body->mesh, static_cast<std::uint64_t>(seed), body->style);
@@ -115,6 +116,7 @@ TEST_P(OperatorSessions, EveryOperatorBuildsWithinTheFloorOrGetsAnInputError) {
       const BodyModel model = build(recipeFromInputs({recipe}), options);
       ASSERT_TRUE(model.print.validation.closed && model.print.validation.orientedOutward && !model.print.validation.selfIntersecting)
           << s.summary;
+      worstBulge = std::max(worstBulge, model.surface.beyondRailsMm);  // reported, not yet held to the tolerance
       for (const auto& w : model.warnings)  // no point of these sessions slipped: a removal is a lost keel
         EXPECT_EQ(w.message.find("stylus slip"), std::string::npos) << body->name << " " << s.summary << ": " << w.str();
       const test_support::Fidelity f = test_support::fidelity(toModelFrame(body->mesh, s, model), model.print.mesh.mesh);
@@ -135,9 +137,10 @@ TEST_P(OperatorSessions, EveryOperatorBuildsWithinTheFloorOrGetsAnInputError) {
   }
   if (std::getenv("BODYMODEL_PROPERTY_KEEP")) std::printf("sessions kept in %s\n", root.c_str());
   else fs::remove_all(root);
-  std::printf("%s (%.1f mm): %d sessions, %d built, %d input errors; worst RMS %.3f mm (%s), worst Hausdorff %.3f mm (%s)\n",
-              body->name.c_str(), length, sessions, built, inputErrors, worstRms,
-              worstRmsSession.c_str(), worstHausdorff, worstHausdorffSession.c_str());
+  std::printf("%s (%.1f mm): %d sessions, %d built, %d input errors; worst RMS %.3f mm (%s), worst Hausdorff %.3f mm (%s); "
+              "the surface reaches up to %.3f mm past the rails\n",
+              body->name.c_str(), length, sessions, built, inputErrors, worstRms, worstRmsSession.c_str(), worstHausdorff,
+              worstHausdorffSession.c_str(), worstBulge);
   RecordProperty("built", built);
   RecordProperty("worst_rms_um", static_cast<int>(worstRms * 1000));
   RecordProperty("worst_hausdorff_um", static_cast<int>(worstHausdorff * 1000));

@@ -68,6 +68,7 @@ struct BodySurface {
   double gridFitMaxMm = 0.0;            // largest distance of the surface from the swept grid
   double curveMaxMm = 0.0;              // largest distance of the surface from the faired curves
   double toleranceMm = 0.0;             // what the sweep was asked for (SweepOptions::toleranceMm)
+  double beyondRailsMm = 0.0;           // how far the surface reaches past the rails' span in x (0: inside)
   SurfaceDeviation raw;                 // the digitized points against the surface
 
   // The surface reproduces the swept grid and the faired curves within the tolerance. When the
