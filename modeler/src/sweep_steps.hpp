@@ -49,7 +49,7 @@ class RailPair {
   double meanLength() const { return 0.5 * (dorsalLength_.length() + ventralLength_.length()); }
 
  private:
-  static constexpr double kPoleBlendMm = 3.0;  // rails are pulled together over this length at each end
+  static constexpr double kPoleBlendMm = 6.0;  // rails are pulled onto the frame's tips over this length at each end
   Point3 rawDorsal(double v) const;
   Point3 rawVentral(double v) const;
   Point3 endPull(double v, const std::array<Point3, 2>& ends) const;
