@@ -8,7 +8,10 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace bodymodel::test {
 
@@ -22,6 +25,23 @@ inline std::string fileBytes(const std::filesystem::path& p) {
 inline void putFile(const std::filesystem::path& p, const std::string& text) {
   std::filesystem::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
+}
+
+// What lies beside `folder` that is not `folder` itself (staging folders, old sets).
+inline std::vector<std::string> entriesBeside(const std::filesystem::path& folder) {
+  std::vector<std::string> found;
+  for (const auto& e : std::filesystem::directory_iterator(folder.parent_path()))
+    if (e.path().filename() != folder.filename()) found.push_back(e.path().filename().string());
+  return found;
+}
+
+// A test's own rule for "an earlier output": a folder holding record.txt, which lists its files.
+inline std::optional<std::vector<std::string>> recordedOutput(const std::filesystem::path& folder) {
+  if (!std::filesystem::exists(folder / "record.txt")) return std::nullopt;
+  std::vector<std::string> files{"record.txt"};
+  std::istringstream list(fileBytes(folder / "record.txt"));
+  for (std::string name; list >> name;) files.push_back(name);
+  return files;
 }
 
 // temp/bodymodel_<suite>_<name>_<pid>, removed first.

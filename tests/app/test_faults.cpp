@@ -59,12 +59,7 @@ Files withoutManifest(Files files) {
   return files;
 }
 
-std::vector<std::string> besides(const fs::path& folder) {
-  std::vector<std::string> found;
-  for (const auto& e : fs::directory_iterator(folder.parent_path()))
-    if (e.path().filename() != folder.filename()) found.push_back(e.path().filename().string());
-  return found;
-}
+std::vector<std::string> besides(const fs::path& folder) { return bodymodel::test::entriesBeside(folder); }
 
 // Reference outputs of the sample: the full build ("new") and an earlier one of OBJ files only ("old").
 struct References {

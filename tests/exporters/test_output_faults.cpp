@@ -35,21 +35,9 @@ Files filesIn(const fs::path& folder) {
   return files;
 }
 
-// What lies beside `folder` that is not `folder` itself (staging folders, old sets).
-std::vector<std::string> besides(const fs::path& folder) {
-  std::vector<std::string> found;
-  for (const auto& e : fs::directory_iterator(folder.parent_path()))
-    if (e.path().filename() != folder.filename()) found.push_back(e.path().filename().string());
-  return found;
-}
+std::vector<std::string> besides(const fs::path& folder) { return test::entriesBeside(folder); }
 
-std::optional<std::vector<std::string>> recorded(const fs::path& folder) {
-  if (!fs::exists(folder / "record.txt")) return std::nullopt;
-  std::vector<std::string> files{"record.txt"};
-  std::istringstream list(read(folder / "record.txt"));
-  for (std::string name; list >> name;) files.push_back(name);
-  return files;
-}
+std::optional<std::vector<std::string>> recorded(const fs::path& folder) { return test::recordedOutput(folder); }
 
 // An earlier output (record.txt lists a.txt and stale.txt) with the user's notes beside its files.
 void putOldSet(const fs::path& out) {

@@ -30,13 +30,7 @@ std::string refusal(const fs::path& destination, const OutputFolderOptions& opti
 }
 
 // Recognises a folder as an earlier output when it holds "record.txt"; its files are listed there.
-std::optional<std::vector<std::string>> recorded(const fs::path& folder) {
-  if (!fs::exists(folder / "record.txt")) return std::nullopt;
-  std::vector<std::string> files{"record.txt"};
-  std::istringstream list(read(folder / "record.txt"));
-  for (std::string name; list >> name;) files.push_back(name);
-  return files;
-}
+std::optional<std::vector<std::string>> recorded(const fs::path& folder) { return test::recordedOutput(folder); }
 
 class OutputFolderTest : public ::testing::Test {
  protected:
