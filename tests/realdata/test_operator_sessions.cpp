@@ -160,8 +160,9 @@ INSTANTIATE_TEST_SUITE_P(Bodies, OperatorSessions,
 // suite; the `property` label runs them). The archerfish: a point in the mouth cleft of the
 // rail's snout end is taken for a slip, the head before the first section lies up to 2.8 mm
 // off, and a few sections' faired keels miss the rail. The deep or wide-tailed outline bodies:
-// with 8–13 sections the shape between sections and behind the last one misses by up to
-// 0.13 % (RMS) and 0.84 % (Hausdorff) of the length, over the 0.1 % and 0.5 % floors.
+// with 8–13 sections the shape between sections and behind the last one misses, in 9–19 of
+// 50 sessions, by up to 0.26 % (RMS) and 1.45 % (Hausdorff) of the length, over the 0.1 % and
+// 0.5 % floors.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYetWithinTheFloor, OperatorSessions,
                          ::testing::Values("archerfish", "StripedBass_205", "SkipjackTuna_41.18cm", "LargemouthBass_620"), testName);
 
