@@ -118,6 +118,18 @@ Mesh::Face face(const std::vector<std::uint32_t>& corners, const fs::path& file)
   return {corners[0], corners[1], corners[2], corners.size() == 4 ? corners[3] : Mesh::kNone};
 }
 
+// `faces` ASCII face lists (a count, then that many vertex indices), and nothing after them:
+// the end of an OFF and of an ASCII PLY.
+void readFaceLists(Words& words, std::size_t faces, const fs::path& file, Mesh& mesh) {
+  std::vector<std::uint32_t> corners;
+  for (std::size_t f = 0; f < faces; ++f) {
+    corners.resize(std::min<std::size_t>(words.number<std::size_t>(), 5));
+    for (auto& c : corners) c = words.number<std::uint32_t>();
+    mesh.faces.push_back(face(corners, file));
+  }
+  if (!words.done()) unlike(file, "more than its header lists");
+}
+
 // STL corners merged by exact position (+0 and -0 alike).
 class CornerMerger {
  public:
@@ -233,13 +245,7 @@ Mesh readOff(const std::string& text, const fs::path& file) {
     const double x = words.number<double>(), y = words.number<double>(), z = words.number<double>();
     mesh.vertices.emplace_back(x, y, z);
   }
-  std::vector<std::uint32_t> corners;
-  for (std::size_t f = 0; f < faces; ++f) {
-    corners.resize(std::min<std::size_t>(words.number<std::size_t>(), 5));
-    for (auto& c : corners) c = words.number<std::uint32_t>();
-    mesh.faces.push_back(face(corners, file));
-  }
-  if (!words.done()) unlike(file, "more than its header lists");
+  readFaceLists(words, faces, file, mesh);
   return mesh;
 }
 
@@ -288,12 +294,7 @@ Mesh readPly(const std::string& bytes, const fs::path& file) {
       for (auto& v : values) v = words.number<double>();
       mesh.vertices.emplace_back(values[xyz[0].index], values[xyz[1].index], values[xyz[2].index]);
     }
-    for (std::size_t f = 0; f < faces; ++f) {
-      corners.resize(std::min<std::size_t>(words.number<std::size_t>(), 5));
-      for (auto& c : corners) c = words.number<std::uint32_t>();
-      mesh.faces.push_back(face(corners, file));
-    }
-    if (!words.done()) unlike(file, "more than its header lists");
+    readFaceLists(words, faces, file, mesh);
     return mesh;
   }
   std::size_t at = body;
