@@ -5,8 +5,10 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/tracking/cubic_spline.hpp"
 #include "bodymodel/tracking/pose.hpp"
 #include "tracking/sample_model.hpp"
 
@@ -56,7 +58,8 @@ double polylineLength(const std::vector<Vector3>& p) {
   return l;
 }
 
-// Unit normal of a ring's best-fit plane, oriented toward the tail.
+// Unit normal of a ring's plane (its vector area; the grid's ring order, dorsal toward the
+// right, makes it point toward the snout).
 Vector3 ringNormal(const TrackingModel& m, const std::vector<Vector3>& v, int k) {
   const int A = m.grid.around;
   const std::size_t first = static_cast<std::size_t>(1 + (k - 1) * A);
@@ -173,6 +176,73 @@ TEST(Pose, DorsoVentralBendMovesTheTailTipAlongZAndLeavesTheRigidBody) {
 TEST(Pose, BothBendsAtOnceMoveTheTailTipByBoth) {
   checkBend(lowModel(), 20.0, -15.0);
   checkBend(highModel(), -30.0, 30.0);
+}
+
+// A body of revolution about the x axis (a prolate spheroid, 200 mm long, 30 mm across), in
+// the grid mesh's layout: its midline is the x axis and its rings are perpendicular to it at
+// rest, exactly. A bend must keep them perpendicular to the bent midline.
+TrackingModel spheroidModel(int stations, int around) {
+  constexpr double kLength = 200, kRadius = 15;
+  Mesh mesh;
+  mesh.vertices.push_back(Vector3::Zero());
+  for (int k = 1; k < stations; ++k) {
+    const double x = kLength * k / stations, r = kRadius * std::sqrt(1 - std::pow(2 * x / kLength - 1, 2));
+    for (int i = 0; i < around; ++i) {
+      const double a = 2 * std::numbers::pi * i / around;  // from dorsal (+z) toward the right (+y)
+      mesh.vertices.push_back({x, r * std::sin(a), r * std::cos(a)});
+    }
+  }
+  mesh.vertices.push_back({kLength, 0, 0});
+  using Index = std::uint32_t;
+  const auto ring = [around](int k, int i) { return static_cast<Index>(1 + (k - 1) * around + i % around); };
+  const Index tail = static_cast<Index>(mesh.vertices.size() - 1);
+  for (int i = 0; i < around; ++i) mesh.faces.push_back({0, ring(1, i), ring(1, i + 1), Mesh::kNone});
+  for (int k = 1; k + 1 < stations; ++k)
+    for (int i = 0; i < around; ++i) mesh.faces.push_back({ring(k, i), ring(k + 1, i), ring(k + 1, i + 1), ring(k, i + 1)});
+  for (int i = 0; i < around; ++i) mesh.faces.push_back({ring(stations - 1, i), tail, ring(stations - 1, i + 1), Mesh::kNone});
+  return makeTrackingModel(std::move(mesh), {stations, around, StationSpacing::ArcLength});
+}
+
+// The angle between the ring's plane normal and a direction, either way round, degrees.
+double tiltDeg(const Vector3& ringNormal, const Vector3& direction) {
+  const double a = angleDeg(ringNormal, direction);
+  return std::min(a, 180.0 - a);
+}
+
+TEST(Pose, OnABodyOfRevolutionBentRingsStayPerpendicularToTheBentMidline) {
+  for (const auto& [stations, around] : {std::pair{15, 6}, std::pair{70, 22}}) {
+    const TrackingModel m = spheroidModel(stations, around);
+    // At rest the midline is the x axis, and every ring is perpendicular to it.
+    for (int k = 1; k < stations; ++k) {
+      EXPECT_LT(m.midline[static_cast<std::size_t>(k)].tail<2>().norm(), 1e-9) << k;
+      EXPECT_LT(tiltDeg(ringNormal(m, m.rest.vertices, k), Vector3::UnitX()), 1e-6) << k;
+    }
+    for (const auto& [lateral, dv] : {std::pair{40.0, 0.0}, std::pair{0.0, -60.0}, std::pair{-50.0, 50.0}}) {
+      SCOPED_TRACE(::testing::Message() << stations << "x" << around << " lateral " << lateral << " dv " << dv);
+      Dof d;
+      d.lateralMm = lateral;
+      d.dvMm = dv;
+      const auto posed = poseVertices(m, d);
+      const auto mid = posedMidline(m, posed);
+      EXPECT_NEAR(polylineLength(mid) / polylineLength(m.midline), 1.0, 0.005);
+      // The bent midline's tangent at each ring: the slope of a cubic spline through the posed
+      // centroids by chord length (on 15 stations a central difference is itself off by ~1°).
+      std::vector<double> chord{0.0};
+      Eigen::MatrixXd points(static_cast<Eigen::Index>(mid.size()), 3);
+      for (std::size_t i = 0; i < mid.size(); ++i) {
+        if (i > 0) chord.push_back(chord.back() + (mid[i] - mid[i - 1]).norm());
+        points.row(static_cast<Eigen::Index>(i)) = mid[i].transpose();
+      }
+      const CubicSpline midline(chord, points);
+      double worst = 0;
+      for (int k = 1; k < stations; ++k) {
+        const Vector3 tangent = midline.slopes().row(k).transpose().normalized();
+        worst = std::max(worst, tiltDeg(ringNormal(m, posed, k), tangent));
+      }
+      EXPECT_LT(worst, 1.0);
+      EXPECT_GT(maxMove(posed, m.rest.vertices), std::hypot(lateral, dv) * 0.99);
+    }
+  }
 }
 
 TEST(Pose, BendsComeBeforeTheRotation) {
