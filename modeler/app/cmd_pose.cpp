@@ -43,7 +43,7 @@ struct PoseArguments {
   std::string mesh, grid;  // another grid mesh of the same body, and its LxA
   std::string output;      // the posed mesh (format by extension)
   std::string tables;      // folder for faces.csv and nodes.csv
-  std::string camera, overlay, overlayOutput;
+  std::string camera, twoView, overlay, overlayOutput;
   std::string sequence;    // key fields (CSV); then `output` is a folder
   SequenceOptions sequenceOptions;
   bool noFilter = false;
@@ -118,6 +118,22 @@ ProjectionMatrix parseCamera(const std::string& text) {
   return p;
 }
 
+TwoViewCamera parseTwoView(const std::string& text) {
+  const auto items = splitCommas(text);
+  if (items.size() != 6)
+    throwInputError(kCommandLine, fmt::format("--two-view: expected 6 numbers (side px/mm, side origin column, row, bottom px/mm, "
+                                              "bottom origin column, row), found {}",
+                                              items.size()));
+  double v[6];
+  for (int i = 0; i < 6; ++i) v[i] = parseNumber(items[static_cast<std::size_t>(i)], "--two-view");
+  for (int i : {0, 3})
+    if (!(v[i] > 0)) throwInputError(kCommandLine, fmt::format("--two-view: a view's scale must be positive px/mm, found {}", v[i]));
+  TwoViewCamera c;
+  c.side = {v[0], {v[1], v[2]}};
+  c.bottom = {v[3], {v[4], v[5]}};
+  return c;
+}
+
 // The model to pose: tracking.json's own mesh, or another grid mesh of the same body with
 // tracking.json's rigid fraction.
 TrackingModel loadModel(const PoseArguments& a) {
@@ -154,10 +170,13 @@ void runPose(const PoseArguments& a) {
   if (!a.scale.empty() && a.lengthMm) throwInputError(kCommandLine, "give --scale or --length, not both");
   if (!a.sequence.empty()) return runSequence(a);
   if (a.dof.empty()) throwInputError(kCommandLine, "give the pose with --dof NAME=VALUE,... (or a sequence of fields with --sequence)");
-  if (!a.overlay.empty() && (a.camera.empty() || a.overlayOutput.empty()))
-    throwInputError(kCommandLine, "--overlay needs --camera (the projection matrix) and --overlay-out (the image to write)");
+  if (!a.overlay.empty() && ((a.camera.empty() && a.twoView.empty()) || a.overlayOutput.empty()))
+    throwInputError(kCommandLine,
+                    "--overlay needs --camera (the projection matrix) or --two-view, and --overlay-out (the image to write)");
+  if (!a.camera.empty() && !a.twoView.empty()) throwInputError(kCommandLine, "give --camera or --two-view, not both");
   const Dof dof = parseDof(a.dof);
   const std::optional<ProjectionMatrix> camera = a.camera.empty() ? std::nullopt : std::optional(parseCamera(a.camera));
+  const std::optional<TwoViewCamera> twoView = a.twoView.empty() ? std::nullopt : std::optional(parseTwoView(a.twoView));
   const TrackingModel model = loadModel(a);
   const Scale scale = parseScale(a, model);
   const Mesh posed = poseMesh(model, dof, scale);
@@ -165,7 +184,10 @@ void runPose(const PoseArguments& a) {
   std::optional<RgbImage> image;
   if (!a.overlay.empty()) {
     image = readPng(a.overlay);
-    drawWireframe(*image, posed, *camera);
+    if (camera)
+      drawWireframe(*image, posed, *camera);
+    else
+      drawWireframe(*image, posed, *twoView);
   }
   MeshWriteOptions options;
   options.specimen = "bodymodel pose of " + fs::path(a.tracking).filename().string();
@@ -206,7 +228,10 @@ void addPoseCommand(CLI::App& app) {
                   "with --sequence: format of the one mesh per field (obj ply off stl 3mf gltf glb, or none; default obj)");
   sub->add_option("--tables", a->tables, "write the posed mesh's electrosensory tables faces.csv and nodes.csv into this folder");
   sub->add_option("--camera", a->camera, "3x4 projection matrix (pixels from mm), 12 numbers row by row, comma-separated");
-  sub->add_option("--overlay", a->overlay, "PNG image to draw the posed wireframe over, through --camera");
+  sub->add_option("--two-view", a->twoView,
+                  "instead of --camera, the rig's two orthographic views in one frame: side px/mm, column, row of the origin, "
+                  "then the same for the bottom view (6 numbers, comma-separated)");
+  sub->add_option("--overlay", a->overlay, "PNG image to draw the posed wireframe over, through --camera or --two-view");
   sub->add_option("--overlay-out", a->overlayOutput, "where the PNG with the wireframe goes");
   sub->callback([a] { runPose(*a); });
 }

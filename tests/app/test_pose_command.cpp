@@ -101,6 +101,36 @@ TEST_F(PoseCommand, TablesAndOverlayAreWrittenWhenAsked) {
   EXPECT_GT(drawn, 500u);
 }
 
+TEST_F(PoseCommand, TwoViewOverlayDrawsTheSideAndTheBottomView) {
+  tracking::RgbImage frame{240, 160, std::vector<std::uint8_t>(240 * 160 * 3, 10)};
+  tracking::writePng(frame, dir_ / "frame.png");
+  // 1 px per mm; the side view's origin at (20, 40), the bottom view's at (20, 120).
+  const auto run = runProgram("pose " + tracking() + " --dof x=0 -o " + (dir_ / "rest.obj").string() + " --two-view 1,20,40,1,20,120" +
+                              " --overlay " + (dir_ / "frame.png").string() + " --overlay-out " + (dir_ / "two.png").string());
+  ASSERT_EQ(run.status, 0) << run.out;
+  const tracking::RgbImage overlay = tracking::readPng(dir_ / "two.png");
+  // Drawn pixels in each half of the frame, and none in the band between the views (the
+  // sample is about 20 mm high and 12 mm wide: side rows 30–50, bottom rows 114–126).
+  std::size_t top = 0, bottom = 0, between = 0;
+  for (int row = 0; row < 160; ++row)
+    for (int col = 0; col < 240; ++col) {
+      const bool drawn = overlay.rgb[(static_cast<std::size_t>(row) * 240 + col) * 3] != 10;
+      (row < 70 ? top : row < 95 ? between : bottom) += drawn;
+    }
+  EXPECT_GT(top, 300u);
+  EXPECT_GT(bottom, 300u);
+  EXPECT_EQ(between, 0u);
+  auto bad = runProgram("pose " + tracking() + " --dof x=0 -o " + (dir_ / "b.obj").string() +
+                        " --two-view 1,20,40,-1,20,120 --overlay " + (dir_ / "frame.png").string() + " --overlay-out " +
+                        (dir_ / "b.png").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("scale must be positive"), std::string::npos) << bad.out;
+  bad = runProgram("pose " + tracking() + " --dof x=0 -o " + (dir_ / "b.obj").string() + " --two-view 1,2,3 --camera " +
+                   "1,0,0,0,0,1,0,0,0,0,0,1 --overlay a.png --overlay-out b.png");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "b.obj"));
+}
+
 TEST_F(PoseCommand, BadArgumentsAreErrorsThatSayWhat) {
   const std::string out = " -o " + (dir_ / "bad.obj").string();
   auto run = runProgram("pose " + tracking() + " --dof yaw=1,wiggle=2" + out);

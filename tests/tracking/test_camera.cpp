@@ -49,6 +49,53 @@ TEST(Camera, DrawsTheEdgesWhereTheyProjectAndNothingElse) {
   EXPECT_EQ(image.rgb[(240 * 640 + 220) * 3], 0);  // red untouched
 }
 
+// A 640×480 frame: the side view in the top half (origin at pixel (100, 120), 2 px/mm), the
+// bottom view in the lower half (origin at (100, 360), 2 px/mm).
+TwoViewCamera twoViewRig() {
+  TwoViewCamera c;
+  c.side = {2.0, {100, 120}};
+  c.bottom = {2.0, {100, 360}};
+  return c;
+}
+
+TEST(Camera, TwoViewProjectsTheSideAndTheBottomOrthographically) {
+  const TwoViewCamera c = twoViewRig();
+  const ProjectionMatrix side = sideViewMatrix(c), bottom = bottomViewMatrix(c);
+  const Eigen::Vector3d p(50, 10, 20);
+  // Side: columns along +x, rows up with +z; y (depth) does not matter.
+  EXPECT_TRUE(projectPoint(side, p)->isApprox(Eigen::Vector2d(200, 80)));
+  EXPECT_TRUE(projectPoint(side, {50, -300, 20})->isApprox(Eigen::Vector2d(200, 80)));
+  // Bottom: columns along +x, rows down with +y (the fish's right); z does not matter.
+  EXPECT_TRUE(projectPoint(bottom, p)->isApprox(Eigen::Vector2d(200, 380)));
+  EXPECT_TRUE(projectPoint(bottom, {50, 10, -40})->isApprox(Eigen::Vector2d(200, 380)));
+  // Orthographic: every point is "in front".
+  EXPECT_TRUE(projectPoint(side, {0, 0, 1e4}).has_value());
+  TwoViewCamera bad = c;
+  bad.bottom.pxPerMm = 0;
+  EXPECT_THROW(bottomViewMatrix(bad), Error);
+}
+
+TEST(Camera, TwoViewDrawsTheBodyInBothHalvesOfTheFrame) {
+  // A 100 mm box along x, 20 mm wide (y) and 40 mm high (z), its near corner at the origin.
+  Mesh box;
+  box.vertices = {{0, 0, 0}, {100, 0, 0}, {100, 20, 0}, {0, 20, 0}, {0, 0, 40}, {100, 0, 40}, {100, 20, 40}, {0, 20, 40}};
+  box.faces = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  RgbImage image{640, 480, std::vector<std::uint8_t>(640 * 480 * 3, 0)};
+  drawWireframe(image, box, twoViewRig(), {{0, 255, 0}, 1});
+  const auto green = [&](int col, int row) { return image.rgb[(static_cast<std::size_t>(row) * 640 + col) * 3 + 1]; };
+  // Side view: the rectangle x ∈ [100, 300] px, rows 120 (z = 0) up to 40 (z = 40 mm).
+  EXPECT_GT(green(200, 120), 100);
+  EXPECT_GT(green(200, 40), 100);
+  EXPECT_GT(green(100, 80), 100);
+  EXPECT_GT(green(300, 80), 100);
+  EXPECT_EQ(green(200, 80), 0);  // inside the side view's rectangle
+  // Bottom view: x ∈ [100, 300] px, rows 360 (y = 0) down to 400 (y = 20 mm).
+  EXPECT_GT(green(200, 360), 100);
+  EXPECT_GT(green(200, 400), 100);
+  EXPECT_EQ(green(200, 380), 0);
+  EXPECT_EQ(green(200, 240), 0);  // between the views
+}
+
 TEST(Camera, PngRoundTripAndErrors) {
   const auto path = std::filesystem::temp_directory_path() / "bodymodel-camera-test.png";
   RgbImage image{4, 3, {}};

@@ -45,6 +45,34 @@ void drawWireframe(RgbImage& image, const Mesh& mesh, const ProjectionMatrix& P,
   }
 }
 
+namespace {
+ProjectionMatrix orthographic(const OrthographicView& view, const Eigen::Vector3d& columnAxis, const Eigen::Vector3d& rowAxis) {
+  if (!(view.pxPerMm > 0.0) || !view.originPx.allFinite())
+    throwInputError({}, fmt::format("two-view camera: a view needs a positive scale and a finite origin, found {} px/mm at ({}, {})",
+                                    view.pxPerMm, view.originPx.x(), view.originPx.y()));
+  ProjectionMatrix p = ProjectionMatrix::Zero();
+  p.block<1, 3>(0, 0) = view.pxPerMm * columnAxis.transpose();
+  p.block<1, 3>(1, 0) = view.pxPerMm * rowAxis.transpose();
+  p(0, 3) = view.originPx.x();
+  p(1, 3) = view.originPx.y();
+  p(2, 3) = 1.0;
+  return p;
+}
+}  // namespace
+
+ProjectionMatrix sideViewMatrix(const TwoViewCamera& camera) {
+  return orthographic(camera.side, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitZ());
+}
+
+ProjectionMatrix bottomViewMatrix(const TwoViewCamera& camera) {
+  return orthographic(camera.bottom, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
+}
+
+void drawWireframe(RgbImage& image, const Mesh& mesh, const TwoViewCamera& camera, const WireframeStyle& style) {
+  drawWireframe(image, mesh, sideViewMatrix(camera), style);
+  drawWireframe(image, mesh, bottomViewMatrix(camera), style);
+}
+
 RgbImage readPng(const std::filesystem::path& path) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
