@@ -20,6 +20,7 @@
 #include "bodymodel/exporters/output_folder.hpp"
 #include "bodymodel/exporters/validation_json.hpp"
 #include "bodymodel/text_file.hpp"
+#include "bodymodel/tracking/electrosensory.hpp"
 #include "bodymodel/tracking/model_from_build.hpp"
 #include "bodymodel/tracking/tracking_json.hpp"
 #include "bodymodel/version.hpp"
@@ -153,6 +154,25 @@ void planTracking(std::vector<PlannedOutput>& plan, const BodyModel& m) {
                   plainCheck([text](const fs::path& file) { detail::checkWrittenText(file, text); })});
 }
 
+// The electrosensory tables of the high grid mesh at rest (what a boundary-element code reads):
+// HIGH-faces.csv and HIGH-nodes.csv. A posed field's tables come from `bodymodel pose --tables`.
+void planElectrosensoryTables(std::vector<PlannedOutput>& plan, const BodyModel& m) {
+  const tracking::TrackingModel model = tracking::makeTrackingModel(m, m.high);
+  const tracking::ElectrosensoryTables tables = tracking::electrosensoryTables(model);
+  const std::string stem = fmt::format("high-{}x{}", model.grid.stations, model.grid.around);
+  const std::pair<const char*, const std::vector<tracking::SurfaceSample>*> kinds[] = {{"faces", &tables.faces},
+                                                                                     {"nodes", &tables.nodes}};
+  for (const auto& [kind, rows] : kinds) {
+    const std::string path = stem + "-" + kind + ".csv";
+    auto text = std::make_shared<const std::string>(tracking::tableCsv(*rows));
+    plan.push_back({path,
+                    json{{"path", path}, {"kind", "electrosensory-table"}, {"format", "csv"}, {"mesh", stem}, {"rows", kind},
+                         {"count", rows->size()}},
+                    0.0, [text](const fs::path& file) { writeTextFile(file, *text); },
+                    plainCheck([text](const fs::path& file) { detail::checkWrittenText(file, *text); })});
+  }
+}
+
 json curveJson(const FairedCurve& c, bool section) {
   json j{{"name", c.name}, {"role", toString(c.role)}, {"source", c.source.str()}, {"points", c.points.size()},
          {"length_mm", c.lengthMm}, {"closure_gap_mm", c.closureGapMm}, {"fair_rms_mm", c.fairRmsMm}, {"fair_max_mm", c.fairMaxMm},
@@ -223,6 +243,7 @@ std::vector<PlannedOutput> plan(const BodyModel& m) {
                0.0, [curves](const fs::path& file) { writeTextFile(file, curves); },
                plainCheck([curves](const fs::path& file) { detail::checkWrittenText(file, curves); })});
   planTracking(p, m);
+  planElectrosensoryTables(p, m);
   return p;
 }
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include <BRepAlgoAPI_Check.hxx>
 #include <BRepCheck_Analyzer.hxx>
@@ -102,7 +103,46 @@ TEST(Outputs, FormatsOfTheRecipeDecideTheFiles) {
   const fs::path out = scratch("formats");
   const auto paths = writeOutputs(m, out);
   EXPECT_EQ(paths, (std::vector<std::string>{"low-15x6.obj", "low-15x6-ascii.stl", "high-70x22.obj", "high-70x22-ascii.stl",
-                                            "print-ascii.stl", "curves.json", "tracking.json", "manifest.json"}));
+                                            "print-ascii.stl", "curves.json", "tracking.json", "high-70x22-faces.csv",
+                                            "high-70x22-nodes.csv", "manifest.json"}));
+  fs::remove_all(out);
+}
+
+// The high mesh's electrosensory tables at rest: one row per face and per node, and the face
+// areas sum to the high mesh's area (its quads split as every writer splits them).
+TEST(Outputs, TheHighMeshsElectrosensoryTablesAreWritten) {
+  const BodyModel& m = sample();
+  const fs::path out = scratch("tables");
+  writeOutputs(m, out);
+  const auto rows = [](const fs::path& file) {
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "index,x_mm,y_mm,z_mm,nx,ny,nz,area_mm2,station_x_mm,angle_deg") << file;
+    std::vector<std::vector<double>> values;
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      std::stringstream fields(line);
+      for (std::string field; std::getline(fields, field, ',');) row.push_back(std::stod(field));
+      values.push_back(row);
+    }
+    return values;
+  };
+  const auto faces = rows(out / "high-70x22-faces.csv");
+  EXPECT_EQ(faces.size(), m.high.mesh.faces.size());
+  EXPECT_EQ(rows(out / "high-70x22-nodes.csv").size(), m.high.mesh.vertices.size());
+  double area = 0, meshArea = 0;
+  for (const auto& row : faces) area += row.at(7);
+  const auto& v = m.high.mesh.vertices;
+  for (const auto& f : m.high.mesh.faces) {
+    meshArea += 0.5 * (v[f[1]] - v[f[0]]).cross(v[f[2]] - v[f[0]]).norm();
+    if (!Mesh::isTriangle(f)) meshArea += 0.5 * (v[f[2]] - v[f[0]]).cross(v[f[3]] - v[f[0]]).norm();
+  }
+  EXPECT_NEAR(area / meshArea, 1.0, 1e-9);
+  const nlohmann::json manifest = nlohmann::json::parse(std::ifstream(out / "manifest.json"));
+  int listed = 0;
+  for (const auto& o : manifest["outputs"]) listed += o["kind"] == "electrosensory-table";
+  EXPECT_EQ(listed, 2);
   fs::remove_all(out);
 }
 
