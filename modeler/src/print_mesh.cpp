@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <exception>
 #include <fmt/format.h>
 #include <thread>
@@ -56,14 +57,27 @@ struct StationLine {
   std::vector<Vec3> points;  // at the kMeridians sample u
 };
 
+// Where bisection starts. At the surface's knots (and uniform seeds): no feature between two
+// knots is missed. A triangle budget below one node per knot gets uniform seeds only.
+enum class Seeds { AtKnots, Uniform };
+constexpr int kMinStationIntervals = 8;         // with Seeds::AtKnots
+constexpr int kMinUniformStationIntervals = 6;  // with Seeds::Uniform: 5 rings of 8 nodes, 80 triangles
+
+const std::vector<double>& noBreaks() {
+  static const std::vector<double> none;
+  return none;
+}
+
 class StationPlacer {
  public:
-  StationPlacer(const SurfaceEvaluator& s, double tol) : s_(s), tol_(tol) {
+  StationPlacer(const SurfaceEvaluator& s, double tol, Seeds seeds) : s_(s), tol_(tol), seeds_(seeds) {
     for (int k = 0; k < kMeridians; ++k) us_.push_back(s.u0() + s.uPeriod() * k / kMeridians);
   }
 
   std::vector<double> place() {
-    const std::vector<double> seeds = seedParams(s_.vBreaks(), s_.v0(), s_.v1(), 8);
+    const std::vector<double> seeds =
+        seeds_ == Seeds::AtKnots ? seedParams(s_.vBreaks(), s_.v0(), s_.v1(), kMinStationIntervals)
+                                 : seedParams(noBreaks(), s_.v0(), s_.v1(), kMinUniformStationIntervals);
     std::vector<double> out{seeds.front()};
     StationLine a = line(seeds.front());
     for (std::size_t i = 1; i < seeds.size(); ++i) {
@@ -104,6 +118,7 @@ class StationPlacer {
 
   const SurfaceEvaluator& s_;
   double tol_;
+  Seeds seeds_;
   std::vector<double> us_;
 };
 
@@ -131,10 +146,10 @@ void splitRing(const SurfaceEvaluator& s, const IsoVCurve& iso, double tol, doub
   }
 }
 
-Ring makeRing(const SurfaceEvaluator& s, double v, double tol) {
+Ring makeRing(const SurfaceEvaluator& s, double v, double tol, Seeds where = Seeds::AtKnots) {
   const IsoVCurve iso = s.isoV(v);
   const double u0 = s.u0(), u1 = s.u0() + s.uPeriod();
-  const std::vector<double> seeds = seedParams(s.uBreaks(), u0, u1, kMinRingIntervals);
+  const std::vector<double> seeds = seedParams(where == Seeds::AtKnots ? s.uBreaks() : noBreaks(), u0, u1, kMinRingIntervals);
   Ring ring;
   ring.v = v;
   ring.u.push_back(u0);
@@ -272,12 +287,13 @@ struct Layout {
   std::vector<Ring> rings;       // rings[k] at stations[k + 1]
 };
 
-Layout makeLayout(const SurfaceEvaluator& s, double tol, int threads) {
+Layout makeLayout(const SurfaceEvaluator& s, double tol, int threads, Seeds seeds = Seeds::AtKnots) {
   Layout layout;
-  layout.stations = StationPlacer(s, kStationShare * tol).place();
+  layout.stations = StationPlacer(s, kStationShare * tol, seeds).place();
   const std::size_t count = layout.stations.size() - 2;
   layout.rings.resize(count);
-  parallelFor(count, threads, [&](std::size_t k) { layout.rings[k] = makeRing(s, layout.stations[k + 1], kRingShare * tol); });
+  parallelFor(count, threads,
+              [&](std::size_t k) { layout.rings[k] = makeRing(s, layout.stations[k + 1], kRingShare * tol, seeds); });
   return layout;
 }
 
@@ -450,8 +466,12 @@ PrintMesh makePrintMesh(const Geom_BSplineSurface& surface, const PrintMeshOptio
 
   // Triangle count ~ 1/tolerance: secant steps in log space, then pad with single nodes.
   const double wanted = static_cast<double>(*options.targetTriangles);
+  constexpr double kCoarsest = std::numeric_limits<double>::infinity();  // no bisection: the seeds alone
+  const Seeds seeds = static_cast<double>(layoutTriangles(makeLayout(s, kCoarsest, threads))) > 0.995 * wanted
+                          ? Seeds::Uniform
+                          : Seeds::AtKnots;
   double tol = options.maxChordMm;
-  Layout layout = makeLayout(s, tol, threads);
+  Layout layout = makeLayout(s, tol, threads, seeds);
   Layout below;  // best layout with fewer triangles than wanted
   bool haveBelow = false;
   // Aim at ½ % so the 1 % promise holds with margin; otherwise pad the closest layout below.
@@ -464,10 +484,13 @@ PrintMesh makePrintMesh(const Geom_BSplineSurface& surface, const PrintMeshOptio
     }
     if (off(layout) <= 0.005 * wanted) break;
     tol *= std::clamp(count / wanted, 0.25, 4.0);
-    layout = makeLayout(s, tol, threads);
+    layout = makeLayout(s, tol, threads, seeds);
   }
   if (off(layout) > 0.005 * wanted) {
-    if (!haveBelow) throwGeometryError(fmt::format("print mesh: cannot reach {} triangles", *options.targetTriangles));
+    if (!haveBelow)
+      throwGeometryError(fmt::format("print mesh: cannot make as few as {} triangles; the coarsest print mesh of this surface "
+                                     "has {}",
+                                     *options.targetTriangles, layoutTriangles(makeLayout(s, kCoarsest, threads, seeds))));
     layout = std::move(below);
     padToCount(s, layout, *options.targetTriangles);
   }

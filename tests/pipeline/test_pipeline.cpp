@@ -136,6 +136,21 @@ TEST(Pipeline, BadInputIsOneErrorNamingFileAndLine) {
   EXPECT_THROW(build(r), Error);
 }
 
+// A triangle budget anywhere from the smallest allowed up to a fine mesh is met within 1 %
+// by a printable mesh, on a surface with many knots (the sample's 48x64 control points seed
+// about 6000 triangles when every knot is a seed).
+TEST(Pipeline, PrintTriangleBudgetsFromTheSmallestAllowedAreMet) {
+  const Recipe base = recipeFromInputs({kRecipe});
+  for (std::size_t target : {PrintMeshOptions::kMinTargetTriangles, std::size_t{1000}, std::size_t{4000}, std::size_t{20000}}) {
+    SCOPED_TRACE(target);
+    Recipe r = base;
+    r.print.targetTriangles = target;
+    const BodyModel m = build(r);
+    EXPECT_NEAR(static_cast<double>(m.print.mesh.triangles), static_cast<double>(target), 0.01 * static_cast<double>(target));
+    EXPECT_FALSE(printMeshProblem(m).has_value()) << *printMeshProblem(m);
+  }
+}
+
 // A tolerance that cannot be met is a warning with its figures and a complete model; with
 // strict it is an error naming the recipe key.
 TEST(Pipeline, AMissedToleranceWarnsWithFiguresOrWithStrictFails) {
