@@ -16,43 +16,6 @@ namespace {
 
 constexpr const char* kExpectedHeader = "a header row naming at least the columns curve,x,y,z";
 
-// Splits one row into fields (trimmed; "double quoted" fields may hold the delimiter and "").
-// False when a quote is not closed.
-bool splitRow(std::string_view row, char delimiter, std::vector<std::string>& fields) {
-  fields.clear();
-  std::size_t pos = 0;
-  while (true) {
-    std::string field;
-    while (pos < row.size() && row[pos] != delimiter && detail::isBlankChar(row[pos])) ++pos;
-    if (pos < row.size() && row[pos] == '"') {
-      ++pos;
-      bool closed = false;
-      while (pos < row.size()) {
-        if (row[pos] == '"') {
-          if (pos + 1 < row.size() && row[pos + 1] == '"') {
-            field += '"';
-            pos += 2;
-            continue;
-          }
-          ++pos;
-          closed = true;
-          break;
-        }
-        field += row[pos++];
-      }
-      if (!closed) return false;
-      while (pos < row.size() && row[pos] != delimiter) ++pos;  // text after the closing quote is dropped
-    } else {
-      const std::size_t start = pos;
-      while (pos < row.size() && row[pos] != delimiter) ++pos;
-      field.assign(detail::trim(row.substr(start, pos - start)));
-    }
-    fields.push_back(std::move(field));
-    if (pos >= row.size()) return true;
-    ++pos;  // the delimiter
-  }
-}
-
 std::string lowercase(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
@@ -88,7 +51,7 @@ DigitizedSession readCurveCsv(std::istream& in, const std::string& sourceName, c
   const std::string headerText = labels.decode(line, headerWhere);
   const char delimiter = detectCsvDelimiter(headerText);
   std::vector<std::string> fields;
-  if (!splitRow(headerText, delimiter, fields)) throwInputError(headerWhere, "unclosed quote in the header; expected " + std::string(kExpectedHeader));
+  if (!splitCsvRow(headerText, delimiter, fields)) throwInputError(headerWhere, "unclosed quote, or text after a closing quote, in the header; expected " + std::string(kExpectedHeader));
   const std::vector<std::string> header = fields;
 
   // Column index of each name we use; -1 when absent. Order: curve x y z i j k.
@@ -119,7 +82,7 @@ DigitizedSession readCurveCsv(std::istream& in, const std::string& sourceName, c
     if (isSkippedLine(line)) continue;
     const std::size_t lineNumber = lines.lineNumber();
     const SourceLocation where{sourceName, lineNumber, 0};
-    if (!splitRow(line, delimiter, fields)) throwInputError(where, "unclosed quote; expected a row of " + std::to_string(header.size()) + " fields");
+    if (!splitCsvRow(line, delimiter, fields)) throwInputError(where, "unclosed quote, or text after a closing quote; expected a row of " + std::to_string(header.size()) + " fields");
     if (fields.size() != header.size())
       throwInputError(where, "ragged row: expected " + std::to_string(header.size()) +
                                  " fields as in the header (line " + std::to_string(headerLine) + "), found " +

@@ -1,6 +1,8 @@
 // CSV reader: header columns in any order, grouping by curve, stylus, bad input.
 #include <gtest/gtest.h>
 
+#include "bodymodel/importers/text_tokens.hpp"
+
 #include "importers/import_test_util.hpp"
 
 namespace bodymodel {
@@ -95,6 +97,21 @@ TEST(CurveCsvErrors, BadNumbersNanAbsurdBinary) {
   EXPECT_INPUT_ERROR(csvError("curve,x,y,z\nd,1,2,3\nd,-9e9,0,0\n"), "bad.csv:3", "absurd magnitude");
   EXPECT_INPUT_ERROR(csvError(std::string("curve,x,y,z\nd,1,2\0,3\n", 22)), "bad.csv:2", "binary");
   EXPECT_INPUT_ERROR(csvError("curve,x,y,z\n\"d,1,2,3\n"), "bad.csv:2", "unclosed quote");
+  // Text after a closing quote is not dropped silently (it was, while the DOF-sequence reader
+  // refused it; both use one splitter now).
+  EXPECT_INPUT_ERROR(csvError("curve,x,y,z\n\"dorsal\" rail,1,2,3\n"), "bad.csv:2", "text after a closing quote");
+}
+
+TEST(CsvRows, QuotedFieldsHoldDelimitersAndQuotesAndKeepTheirBlanks) {
+  std::vector<std::string> f;
+  ASSERT_TRUE(splitCsvRow(R"( "a, ""b"" " ,  c  ,,"")", ',', f));
+  EXPECT_EQ(f, (std::vector<std::string>{R"(a, "b" )", "c", "", ""}));
+  ASSERT_TRUE(splitCsvRow("x;1,5;\t2 ", ';', f));
+  EXPECT_EQ(f, (std::vector<std::string>{"x", "1,5", "2"}));
+  ASSERT_TRUE(splitCsvRow("", ',', f));
+  EXPECT_EQ(f, (std::vector<std::string>{""}));
+  EXPECT_FALSE(splitCsvRow(R"(a,"b)", ',', f));
+  EXPECT_FALSE(splitCsvRow(R"(a,"b"c,d)", ',', f));
 }
 
 }  // namespace

@@ -78,43 +78,6 @@ class Lines {
   std::size_t number_ = 0;
 };
 
-// Splits a row into trimmed fields; a "double quoted" field may hold the delimiter and "".
-// False when a quote is not closed.
-bool splitRow(std::string_view row, char delimiter, std::vector<std::string>& fields) {
-  fields.clear();
-  std::size_t pos = 0;
-  while (true) {
-    while (pos < row.size() && row[pos] != delimiter && isBlank(row[pos])) ++pos;
-    std::string field;
-    if (pos < row.size() && row[pos] == '"') {
-      bool closed = false;
-      for (++pos; pos < row.size(); ++pos) {
-        if (row[pos] != '"') {
-          field += row[pos];
-        } else if (pos + 1 < row.size() && row[pos + 1] == '"') {
-          field += '"';
-          ++pos;
-        } else {
-          closed = true;
-          ++pos;
-          break;
-        }
-      }
-      if (!closed) return false;
-      const std::size_t next = row.find(delimiter, pos);
-      if (!trim(row.substr(pos, next == std::string_view::npos ? row.npos : next - pos)).empty()) return false;
-      pos = next == std::string_view::npos ? row.size() : next;
-    } else {
-      const std::size_t start = pos;
-      while (pos < row.size() && row[pos] != delimiter) ++pos;
-      field.assign(trim(row.substr(start, pos - start)));
-    }
-    fields.push_back(std::move(field));
-    if (pos >= row.size()) return true;
-    ++pos;  // the delimiter
-  }
-}
-
 // Edit distance, for "did you mean" on a misspelt column name.
 std::size_t editDistance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -276,7 +239,7 @@ DofSequence readDofSequence(std::istream& in, const std::string& sourceName, dou
   const char delimiter = detectCsvDelimiter(line);
   const bool decimalComma = delimiter == ';';
   std::vector<std::string> header;
-  if (!splitRow(line, delimiter, header)) throwInputError(headerWhere, "unclosed quote, or text after a closing quote, in the header");
+  if (!splitCsvRow(line, delimiter, header)) throwInputError(headerWhere, "unclosed quote, or text after a closing quote, in the header");
   const std::array<int, kRoles> column = readHeader(header, headerWhere);
 
   std::vector<double> fields;
@@ -286,7 +249,7 @@ DofSequence readDofSequence(std::istream& in, const std::string& sourceName, dou
   while (lines.next(line)) {
     if (isSkipped(line)) continue;
     const SourceLocation where{sourceName, lines.number(), 0};
-    if (!splitRow(line, delimiter, values)) throwInputError(where, "unclosed quote, or text after a closing quote");
+    if (!splitCsvRow(line, delimiter, values)) throwInputError(where, "unclosed quote, or text after a closing quote");
     if (values.size() != header.size())
       throwInputError(where, "expected " + std::to_string(header.size()) + " values as in the header (line " +
                                  std::to_string(headerLine) + "), found " + std::to_string(values.size()));
