@@ -172,6 +172,7 @@ std::vector<std::string> writePoseSequence(const tracking::TrackingModel& model,
       options.specimen = fmt::format("bodymodel pose, field {}", fields[f]);
       writeMesh(mesh, dir / name, options);
       written.push_back(name);
+      if (o.onFieldWritten) o.onFieldWritten(f + 1, F);
     }
   }
   if (o.gltf) {

@@ -2,16 +2,19 @@
 // into DIR atomically (bodymodel::writeOutputs). Only arguments and printing live here.
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "bodymodel/exporters/outputs.hpp"
 #include "bodymodel/pipeline.hpp"
 #include "bodymodel/warning_summary.hpp"
 #include "commands.hpp"
 #include "inputs.hpp"
+#include "terminal_progress.hpp"
 
 namespace bodymodel::app {
 namespace {
@@ -58,12 +61,16 @@ void printSummary(const BodyModel& m, std::size_t files, const std::string& dir)
 }
 
 void runBuild(const BuildArguments& a) {
-  StderrProgress progress;
+  // --verbose: every stage; otherwise on a terminal the stages that take a while.
+  StderrProgress verbose;
+  std::optional<TerminalProgress> terminal;
+  ProgressSink* progress = a.verbose ? &verbose : nullptr;
+  if (!a.verbose && progressOnTerminal(a.quiet)) progress = &terminal.emplace();
   BuildOptions options;
   options.threads = a.jobs;
   options.strict = a.strict;
   options.requireValidPrintMesh = false;  // checked below, to keep what was made
-  const BodyModel model = build(resolveRecipe(a.input), options, a.verbose ? &progress : nullptr);
+  const BodyModel model = build(resolveRecipe(a.input), options, progress);
   WriteOptions write;
   write.threads = a.jobs;
   write.force = a.force;
@@ -80,7 +87,11 @@ void runBuild(const BuildArguments& a) {
     }
     throw Error(ErrorKind::Geometry, *problem + kept + "; nothing was written to " + a.output, printMeshProblemSource(model));
   }
+  if (progress) progress->stageStarted("write");
+  const auto start = std::chrono::steady_clock::now();
   const auto files = writeOutputs(model, a.output, write);
+  if (progress) progress->stageFinished("write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  terminal.reset();  // the status line is gone before the summary
   if (!a.quiet) printSummary(model, files.size(), a.output);
   // Quiet means no summary, not no warnings: those go to stderr.
   if (a.quiet) {
@@ -102,8 +113,8 @@ void addBuildCommand(CLI::App& app) {
   sub->add_flag("--force", a->force, "write into a non-empty folder that is no earlier build (its other files are kept)");
   sub->add_option("--jobs", a->jobs, "worker threads (default: every core the machine has)")->check(CLI::PositiveNumber);
   sub->add_flag("--strict", a->strict, "a tolerance not met is an error (otherwise a warning with its figures)");
-  sub->add_flag("--quiet", a->quiet, "print nothing on success");
-  sub->add_flag("--verbose", a->verbose, "show progress and per-stage timings");
+  sub->add_flag("--quiet", a->quiet, "print nothing on success but the warnings (and no progress on the terminal)");
+  sub->add_flag("--verbose", a->verbose, "every stage as it starts and ends, with its time, on stderr");
   sub->callback([a] { runBuild(*a); });
 }
 

@@ -4,11 +4,13 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <optional>
 
 #include "bodymodel/pipeline.hpp"
 #include "bodymodel/warning_summary.hpp"
 #include "commands.hpp"
 #include "inputs.hpp"
+#include "terminal_progress.hpp"
 
 namespace bodymodel::app {
 namespace {
@@ -61,7 +63,10 @@ void runCheck(const CheckArguments& args) {
   BuildOptions options;
   options.stopAfter = BuildStage::Sweep;
   options.strict = args.strict;
-  const BodyModel m = build(resolveRecipe(args.input), options);
+  std::optional<TerminalProgress> terminal;
+  if (progressOnTerminal(false)) terminal.emplace();
+  const BodyModel m = build(resolveRecipe(args.input), options, terminal ? &*terminal : nullptr);
+  terminal.reset();  // the status line is gone before the report
   printCurves(m);
   printDeviation(m.surface);
   if (!m.warnings.empty()) {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -28,6 +29,7 @@
 #include "bodymodel/tracking/pose.hpp"
 #include "bodymodel/tracking/tracking_json.hpp"
 #include "commands.hpp"
+#include "terminal_progress.hpp"
 
 namespace bodymodel::app {
 namespace {
@@ -48,6 +50,7 @@ struct PoseArguments {
   SequenceOptions sequenceOptions;
   bool noFilter = false;
   std::string sequenceMesh = "obj";  // per-field mesh format; "none" for none
+  bool quiet = false;                // no progress on the terminal
 };
 
 const SourceLocation kCommandLine{"command line", 0, 0};
@@ -147,7 +150,18 @@ void runSequence(const PoseArguments& a) {
   writing.scale = parseScale(a, model);
   writing.fieldRate = options.fieldRateHz;
   writing.meshExtension = a.sequenceMesh == "none" ? std::string() : a.sequenceMesh;
+  std::optional<TerminalProgress> terminal;
+  if (progressOnTerminal(a.quiet)) {
+    terminal.emplace();
+    writing.onFieldWritten = [&terminal](std::size_t written, std::size_t total) {
+      terminal->stageProgress("pose sequence", static_cast<double>(written) / static_cast<double>(total));
+    };
+    terminal->stageStarted("pose sequence");
+  }
+  const auto start = std::chrono::steady_clock::now();
   writePoseSequence(model, dense.fields, dense.dof, a.output, writing);
+  if (terminal)
+    terminal->stageFinished("pose sequence", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 }
 
 void runPose(const PoseArguments& a) {
@@ -204,6 +218,7 @@ void addPoseCommand(CLI::App& app) {
   sub->add_option("--field-rate", a->sequenceOptions.fieldRateHz, "with --sequence: fields per second (default 59.94)");
   sub->add_option("--sequence-mesh", a->sequenceMesh,
                   "with --sequence: format of the one mesh per field (obj ply off stl 3mf gltf glb, or none; default obj)");
+  sub->add_flag("--quiet", a->quiet, "no progress on the terminal (a long --sequence shows it otherwise)");
   sub->add_option("--tables", a->tables, "write the posed mesh's electrosensory tables faces.csv and nodes.csv into this folder");
   sub->add_option("--camera", a->camera, "3x4 projection matrix (pixels from mm), 12 numbers row by row, comma-separated");
   sub->add_option("--overlay", a->overlay, "PNG image to draw the posed wireframe over, through --camera");

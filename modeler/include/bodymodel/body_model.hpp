@@ -52,6 +52,12 @@ class ProgressSink {
   virtual ~ProgressSink() = default;
   virtual void stageStarted(std::string_view stage) = 0;
   virtual void stageFinished(std::string_view stage, double milliseconds) = 0;
+  // How far a running stage has come, 0 to 1, from stages that can tell (a pose sequence's
+  // fields); the others only start and finish.
+  virtual void stageProgress(std::string_view stage, double fraction) {
+    (void)stage;
+    (void)fraction;
+  }
 };
 
 struct StageTiming {

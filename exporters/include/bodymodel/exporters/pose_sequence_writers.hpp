@@ -6,7 +6,9 @@
 //   field-NNNNN.EXT  one posed mesh per field (OBJ, PLY or any mesh format by extension)
 //   motion.gltf/.bin the sequence as morph targets with a weight animation (any glTF viewer)
 #include <Eigen/Core>
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,8 @@ struct PoseSequenceOptions {
   bool gltf = true;                  // motion.gltf and motion.bin
   int gltfMaxTargets = 600;          // morph targets at most (weights grow as targets²): longer
                                      // sequences use every k-th field, k as small as that allows
+  std::function<void(std::size_t written, std::size_t total)> onFieldWritten;  // after each
+                                     // per-field mesh (progress on a terminal); empty: not told
 };
 
 // Field numbers `fields` (one per row of `dof`, increasing) name the rows. Writes into `dir`
