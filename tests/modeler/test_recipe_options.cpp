@@ -4,11 +4,14 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "bodymodel/recipe_options.hpp"
 
@@ -17,7 +20,7 @@ using namespace bodymodel;
 namespace {
 
 struct DocRow {
-  std::string flag, defaultValue;
+  std::string flag, defaultValue, meaning;
 };
 
 // The rows of docs/recipe.md's option table: | `key` | `--flag` | `default` | meaning |
@@ -37,7 +40,7 @@ std::map<std::string, DocRow> documentedOptions() {
     std::istringstream row(line.substr(1));
     std::string cell;
     while (std::getline(row, cell, '|')) cells.push_back(unquote(cell));
-    if (cells.size() >= 3) rows[cells[0]] = {cells[1], cells[2]};
+    if (cells.size() >= 3) rows[cells[0]] = {cells[1], cells[2], cells.size() >= 4 ? cells[3] : ""};
   }
   return rows;
 }
@@ -83,6 +86,25 @@ TEST(RecipeOptions, DocsListEveryOptionWithItsFlagAndTheStructDefault) {
     EXPECT_EQ(row->second.defaultValue, o.show(defaults).value_or("unset")) << o.key;
   }
   for (const auto& [key, row] : docs) EXPECT_NE(findRecipeOption(key), nullptr) << key << " is documented but not an option";
+}
+
+// The values an option takes from a fixed list are named in its row too.
+TEST(RecipeOptions, DocsNameEveryOutputFormatAndEveryRole) {
+  const auto docs = documentedOptions();
+  const auto formats = docs.find("outputs.formats");
+  ASSERT_NE(formats, docs.end());
+  std::set<std::string> words;
+  std::string word;
+  for (const char c : formats->second.meaning + " ") {
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '-') word += c;
+    else if (!word.empty()) words.insert(std::exchange(word, std::string()));
+  }
+  for (const OutputFormat f : kOutputFormats) EXPECT_TRUE(words.count(toString(f))) << toString(f) << " is not in the row of outputs.formats";
+  std::ifstream in(std::string(BODYMODEL_SOURCE_DIR) + "/docs/recipe.md");
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("`[roles]`"), std::string::npos);
+  for (const char* role : {"dorsal", "ventral", "rail", "section"})
+    EXPECT_NE(page.find(fmt::format("`{}`", role)), std::string::npos) << role << " is not named as a role in docs/recipe.md";
 }
 
 TEST(RecipeOptions, DefaultsAreTheStagesOwn) {
