@@ -116,6 +116,7 @@ GridCalibration calibrateGrid(const Image& image, const GridCalibrationOptions& 
   c.intersectionsFound = static_cast<int>(grid.size());
   double sumPx = 0.0, sumMm = 0.0;
   for (std::size_t i = 0; i < grid.size(); ++i) {
+    c.intersections.push_back({grid[i], px[i], px[i] - fit.image(grid[i]), used[i] != 0});
     if (!used[i]) continue;
     ++c.intersectionsUsed;
     sumPx += residual[i] * residual[i];

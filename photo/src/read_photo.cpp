@@ -1,18 +1,17 @@
 #include "bodymodel/photo/read_photo.hpp"
 
-#include <dlfcn.h>
 #include <fmt/format.h>
 
 #include <fstream>
 #include <sstream>
-#include <type_traits>
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgcodecs.hpp>  // the flags only: the functions come from imgcodecs.hpp
 #include <opencv2/imgproc.hpp>
 
 #include "bodymodel/error.hpp"
+#include "imgcodecs.hpp"
 
 namespace bodymodel::photo {
 namespace {
@@ -37,25 +36,6 @@ bool looksComplete(Format format, std::string_view b) {
 }
 
 [[noreturn]] void fail(const std::string& name, const std::string& what) { throwInputError({name, 0, 0}, what); }
-
-// OpenCV's imgcodecs is opened on the first read instead of being linked: a linked library is
-// loaded at every start of the program, and imgcodecs brings some 140 libraries (60–110 ms),
-// photos or not. Looked up: cv::imdecode(InputArray, int), by its (Itanium C++ ABI) name.
-using Decode = cv::Mat (*)(const cv::_InputArray&, int);
-static_assert(std::is_same_v<decltype(static_cast<cv::Mat (*)(cv::InputArray, int)>(&cv::imdecode)), Decode>);
-constexpr const char* kImdecodeSymbol = "_ZN2cv8imdecodeERKNS_11_InputArrayEi";
-
-Decode imdecode() {
-  static std::string problem;
-  static const Decode decode = []() -> Decode {
-    void* library = ::dlopen(BODYMODEL_IMGCODECS_LIBRARY, RTLD_NOW | RTLD_LOCAL);
-    void* symbol = library ? ::dlsym(library, kImdecodeSymbol) : nullptr;
-    if (!symbol) problem = ::dlerror();
-    return reinterpret_cast<Decode>(symbol);
-  }();
-  if (!decode) throw Error(ErrorKind::Internal, fmt::format("cannot load OpenCV's image reader {}: {}", BODYMODEL_IMGCODECS_LIBRARY, problem));
-  return decode;
-}
 }  // namespace
 
 Image decodePhoto(std::string_view bytes, const std::string& name) {
@@ -64,7 +44,7 @@ Image decodePhoto(std::string_view bytes, const std::string& name) {
   if (!looksComplete(format, bytes))
     fail(name, fmt::format("the {} photo is truncated (its end is missing; {} bytes)", format == Format::Png ? "PNG" : "JPEG",
                            bytes.size()));
-  const Decode decode = imdecode();
+  const detail::Decode decode = detail::imdecode();
   const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
   // The decoders' own complaints go to the log; the error below says what matters.
   const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);

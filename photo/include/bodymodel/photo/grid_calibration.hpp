@@ -16,6 +16,7 @@
 // are seen; the intersections are numbered by the lines' order and spacing.
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "bodymodel/photo/image.hpp"
 
@@ -30,6 +31,14 @@ struct GridCalibrationOptions {
   double outlierPx = 0.6;        // an intersection farther than this (or 4 robust sigmas, if
                                  // more) from the fit is left out
   int minIntersections = 12;     // fewer usable intersections: "no grid found"
+};
+
+// One numbered intersection of the grid lines and how well the fitted mapping meets it.
+struct GridIntersection {
+  Eigen::Vector2d gridMm = Eigen::Vector2d::Zero();      // its place on the grid
+  Eigen::Vector2d imagePx = Eigen::Vector2d::Zero();     // where it was found on the photo
+  Eigen::Vector2d residualPx = Eigen::Vector2d::Zero();  // found − fitted, image pixels
+  bool used = false;                                     // kept by the robust fit
 };
 
 struct GridCalibration {
@@ -47,6 +56,7 @@ struct GridCalibration {
   int intersectionsUsed = 0;         // ... that the fit kept
   double shareUsed() const { return intersectionsFound ? double(intersectionsUsed) / intersectionsFound : 0.0; }
   int linesAlong = 0, linesAcross = 0;  // grid lines seen: along X (constant Z), across (constant X)
+  std::vector<GridIntersection> intersections;  // every numbered intersection (used or not)
 
   Eigen::Vector2d gridToImage(const Eigen::Vector2d& gridMm) const;
   Eigen::Vector2d imageToGrid(const Eigen::Vector2d& imagePx) const;
