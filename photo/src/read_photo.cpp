@@ -42,7 +42,7 @@ Image decodePhoto(std::string_view bytes, const std::string& name) {
   const Format format = formatOf(bytes);
   if (format == Format::Unknown) fail(name, "not a PNG, JPEG or TIFF photo (unknown file signature)");
   if (!looksComplete(format, bytes))
-    fail(name, fmt::format("the {} photo is truncated (its end is missing; {} bytes)", format == Format::Png ? "PNG" : "JPEG",
+    fail(name, fmt::format("the {} photo is truncated (its end is missing; {} bytes): expected the whole file, copy it again", format == Format::Png ? "PNG" : "JPEG",
                            bytes.size()));
   const detail::Decode decode = detail::imdecode();
   const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
@@ -55,7 +55,7 @@ Image decodePhoto(std::string_view bytes, const std::string& name) {
     decoded.release();
   }
   cv::utils::logging::setLogLevel(level);
-  if (decoded.empty() || decoded.dims != 2) fail(name, "the photo cannot be decoded (damaged or truncated file)");
+  if (decoded.empty() || decoded.dims != 2) fail(name, "the photo cannot be decoded (damaged or truncated file): expected a readable PNG, JPEG or TIFF");
 
   Image image;
   image.source = name;
@@ -84,7 +84,7 @@ Image decodePhoto(std::string_view bytes, const std::string& name) {
 
 Image readPhoto(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path.string(), "cannot open the photo (missing or unreadable)");
+  if (!in) fail(path.string(), "cannot open the photo (missing or unreadable): expected a PNG, JPEG or TIFF file at this path");
   std::ostringstream bytes;
   bytes << in.rdbuf();
   if (in.bad()) fail(path.string(), "cannot read the photo");

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -62,7 +63,8 @@ cv::Mat fishRegion(const Image& image, const cv::Mat& normalized, const Silhouet
   std::sort(byArea.rbegin(), byArea.rend());
   const double minArea = o.minAreaFraction * image.width * image.height;
   if (byArea.empty() || byArea[0].first < minArea)
-    fail(image, fmt::format("no fish found on the photo: no dark region covers {:.0f} % of it (largest: {:.2f} %)",
+    fail(image, fmt::format("no fish found on the photo: no dark region covers {:.0f} % of it (largest: {:.2f} %); "
+                            "expected one dark fish on the light grid paper",
                             100.0 * o.minAreaFraction, byArea.empty() ? 0.0 : 100.0 * byArea[0].first / (image.width * image.height)));
   if (byArea.size() > 1 && byArea[1].first >= o.secondBlobRatio * byArea[0].first) {
     const auto centreOf = [&](int k) { return fmt::format("({:.0f}, {:.0f})", centroids.at<double>(k, 0), centroids.at<double>(k, 1)); };
@@ -165,6 +167,21 @@ Silhouette outline(const Image& image, const cv::Mat& lineDistance, const Silhou
 }
 
 }  // namespace
+
+double silhouetteLengthMm(const Silhouette& s) {
+  if (s.outlineMm.size() < 2) return 0.0;
+  // The principal axis of the outline points; the length is their extent along it.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : s.outlineMm) mean += p;
+  mean /= static_cast<double>(s.outlineMm.size());
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (const auto& p : s.outlineMm) scatter += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(scatter);
+  const Eigen::Vector2d axis = eigen.eigenvectors().col(1);  // the largest eigenvalue's
+  double lo = 1e300, hi = -1e300;
+  for (const auto& p : s.outlineMm) lo = std::min(lo, (p - mean).dot(axis)), hi = std::max(hi, (p - mean).dot(axis));
+  return hi - lo;
+}
 
 Silhouette findSilhouettePx(const Image& image, const SilhouetteOptions& options) { return outline(image, cv::Mat(), options); }
 

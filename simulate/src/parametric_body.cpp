@@ -147,6 +147,42 @@ Mesh ParametricBody::mesh(int longitudinal, int around) const {
   return mesh;
 }
 
+ParametricBody::Widest ParametricBody::widestPoint(double x) const {
+  if (!(x > 0.0 && x < p_.lengthMm)) return {0.0, x <= 0.0 ? dorsalZ(0.0) : dorsalZ(p_.lengthMm)};
+  // η(θ) on (0, π) has one maximum: bracket it on a coarse scan, then golden-section search.
+  const auto eta = [&](double theta) { return normalizedSection(x, theta).x(); };
+  constexpr int kScan = 64;
+  int best = 1;
+  for (int k = 2; k < kScan; ++k)
+    if (eta(kPi * k / kScan) > eta(kPi * best / kScan)) best = k;
+  double a = kPi * (best - 1) / kScan, b = kPi * (best + 1) / kScan;
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int i = 0; i < 60; ++i) {
+    const double c = b - ratio * (b - a), d = a + ratio * (b - a);
+    if (eta(c) > eta(d))
+      b = d;
+    else
+      a = c;
+  }
+  const Point3 widest = pointAtX(x, 0.5 * (a + b));
+  return {widest.y(), widest.z()};
+}
+
+std::vector<Eigen::Vector2d> ParametricBody::dorsalOutline(int samplesPerSide) const {
+  const int n = std::max(samplesPerSide, 2);
+  std::vector<Eigen::Vector2d> outline;
+  outline.reserve(2 * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double x = xAtV(static_cast<double>(i) / (n - 1));
+    outline.emplace_back(x, widestPoint(x).halfWidth);
+  }
+  for (int i = n - 2; i >= 1; --i) {
+    const double x = xAtV(static_cast<double>(i) / (n - 1));
+    outline.emplace_back(x, -widestPoint(x).halfWidth);
+  }
+  return outline;
+}
+
 std::vector<Eigen::Vector2d> ParametricBody::lateralOutline(int samplesPerRail) const {
   const int n = std::max(samplesPerRail, 2);
   std::vector<Eigen::Vector2d> outline;

@@ -39,6 +39,27 @@ void validate(const PhotoRenderOptions& o) {
                         "|k1| < 0.2, |camera roll| <= 45 degrees, edge opacity in (0, 1], shadow strength in [0, 1), "
                         "no negative noise or blur");
   if (o.bitDepth != 8 && o.bitDepth != 16) throwInputError({}, "photo options: bit depth must be 8 or 16");
+  if (!(o.cameraHeightMm >= 0.0) || !(o.liftMm >= 0.0))
+    throwInputError({}, "photo options: the camera height (0: no parallax) and the fish's lift must not be negative");
+}
+
+// The outline's height above the grid along the body, tabulated every kTableStepMm for the
+// per-pixel lookups (the outline itself uses the exact values).
+constexpr double kTableStepMm = 0.25;
+struct AlongBody {
+  std::vector<double> values;
+  double at(double x) const {
+    const double t = std::clamp(x / kTableStepMm, 0.0, static_cast<double>(values.size() - 1));
+    const std::size_t i = std::min(static_cast<std::size_t>(t), values.size() - 2);
+    return values[i] + (t - i) * (values[i + 1] - values[i]);
+  }
+};
+template <class F>
+AlongBody tabulate(const ParametricBody& body, F f) {
+  AlongBody table;
+  const int n = static_cast<int>(std::ceil(body.length() / kTableStepMm)) + 1;
+  for (int i = 0; i < n; ++i) table.values.push_back(f(std::min(i * kTableStepMm, body.length())));
+  return table;
 }
 
 // Per-channel tints of paper, grid lines and fish (grey: all 1).
@@ -69,10 +90,17 @@ double LateralPhoto::grey(int column, int row) const {
   return sum / channels / (bitDepth == 16 ? 65535.0 : 255.0);
 }
 
-LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOptions& o) {
+double heightAboveGridMm(const ParametricBody& body, PhotoView view, double x, double liftMm) {
+  const ParametricBody::Widest widest = body.widestPoint(x);
+  return liftMm + (view == PhotoView::Lateral ? widest.halfWidth : std::max(0.0, widest.z - body.ventralZ(x)));
+}
+
+namespace {
+LateralPhoto renderView(const ParametricBody& body, PhotoView view, const PhotoRenderOptions& o) {
   validate(o);
   SimRandom rng(mixSeed(o.seed, 7001));
-  const std::vector<Eigen::Vector2d> outline = body.lateralOutline();
+  const bool lateral = view == PhotoView::Lateral;
+  const std::vector<Eigen::Vector2d> outline = lateral ? body.lateralOutline() : body.dorsalOutline();
 
   // Body → grid: centre the silhouette's bounding box on the grid, then tilt and shift it.
   Eigen::Vector2d lo = outline.front(), hi = outline.front();
@@ -107,6 +135,7 @@ LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOpt
     pixelCorners[i].y += static_cast<float>(rng.uniform(-jitter, jitter));
   }
   LateralPhoto photo;
+  photo.view = view;
   photo.width = width;
   photo.height = height;
   photo.channels = o.colour ? 3 : 1;
@@ -116,7 +145,24 @@ LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOpt
   photo.bodyToPixel = photo.gridToPixel * photo.bodyToGrid;
   photo.lens = RadialDistortion::centred(o.radialK1, width, height);
   photo.outlinePx.reserve(outline.size());
-  for (const auto& p : outline) photo.outlinePx.push_back(photo.bodyToImage(p));
+  // Parallax: the outline at height d above the grid is seen at c + (g − c)·D/(D − d) on it.
+  const double cameraHeight = o.cameraHeightMm;
+  photo.cameraHeightMm = cameraHeight;
+  photo.liftMm = o.liftMm;
+  photo.nadirGridMm = applyHomography(photo.gridToPixel.inverse(), photo.lens.centre);
+  const Eigen::Vector2d nadir = photo.nadirGridMm;
+  const AlongBody heightAbove = tabulate(body, [&](double x) { return heightAboveGridMm(body, view, x, o.liftMm); });
+  if (cameraHeight > 0.0 && !(cameraHeight > 2.0 * *std::max_element(heightAbove.values.begin(), heightAbove.values.end())))
+    throwInputError({}, "photo options: the camera must be more than twice the fish's height above the grid");
+  for (const auto& p : outline) {
+    if (cameraHeight > 0.0) {
+      const Eigen::Vector2d g = applyHomography(bodyToGrid, p);
+      const double d = heightAboveGridMm(body, view, p.x(), o.liftMm);
+      photo.outlinePx.push_back(photo.gridToImage(nadir + (g - nadir) * (cameraHeight / (cameraHeight - d))));
+    } else {
+      photo.outlinePx.push_back(photo.bodyToImage(p));
+    }
+  }
 
   // Coverage of the fish and of the grid lines, drawn supersampled, then area-averaged.
   const int S = o.supersample;
@@ -166,6 +212,26 @@ LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOpt
   const Tints tint = tints(o.colour);
   const detail::FishAppearance look(body, o, mixSeed(o.seed, 7003));
   const Eigen::Matrix3d pixelToBody = photo.bodyToPixel.inverse();
+  const Eigen::Matrix3d pixelToGrid = photo.gridToPixel.inverse(), gridToBody = photo.bodyToGrid.inverse();
+  const AlongBody halfWidth = lateral ? AlongBody{} : tabulate(body, [&](double x) { return body.widestPoint(x).halfWidth; });
+  // The body point seen at an ideal pixel: with parallax, undo the magnification at the
+  // point's own height (three fixed-point steps: the height changes slowly along the body).
+  const auto seenBodyPoint = [&](const Eigen::Vector2d& ideal) {
+    Eigen::Vector2d b = applyHomography(pixelToBody, ideal);
+    if (cameraHeight > 0.0) {
+      const Eigen::Vector2d seen = applyHomography(pixelToGrid, ideal);
+      for (int i = 0; i < 3; ++i)
+        b = applyHomography(gridToBody, nadir + (seen - nadir) * ((cameraHeight - heightAbove.at(b.x())) / cameraHeight));
+    }
+    return b;
+  };
+  // Where on the lateral pattern a point lies: the dorsal view shows the back along its
+  // midline (height fraction 1) and the flanks toward its edges (down to the middle, ½).
+  const auto patternPoint = [&](const Eigen::Vector2d& b) {
+    if (lateral) return b;
+    const double w = 1.0 - 0.5 * std::min(1.0, std::abs(b.y()) / std::max(halfWidth.at(b.x()), 1e-6));
+    return Eigen::Vector2d(b.x(), body.ventralZ(b.x()) + w * body.height(b.x()));
+  };
   const int C = photo.channels;
   cv::Mat image(height, width, C == 3 ? CV_64FC3 : CV_64FC1);
   const double rampPx = o.edgeRampMm * o.pxPerMm;
@@ -175,7 +241,7 @@ LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOpt
       const double shade = 1.0 - o.shadowStrength * shadow.at<double>(r, c);
       double fishLevel = 0.0, glint = 0.0, alpha = 0.0;
       if (fishCover > 0.0) {
-        const Eigen::Vector2d b = applyHomography(pixelToBody, photo.lens.undistort(Eigen::Vector2d(c, r)));
+        const Eigen::Vector2d b = patternPoint(seenBodyPoint(photo.lens.undistort(Eigen::Vector2d(c, r))));
         fishLevel = look.level(b.x(), b.y());
         glint = look.highlight(b.x(), b.y());
         alpha = fishCover * (o.edgeOpacity + (1.0 - o.edgeOpacity) * smoothstep(depthPx.at<float>(r, c) / rampPx));
@@ -215,6 +281,15 @@ LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOpt
     }
   }
   return photo;
+}
+}  // namespace
+
+LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOptions& o) {
+  return renderView(body, PhotoView::Lateral, o);
+}
+
+LateralPhoto renderDorsalPhoto(const ParametricBody& body, const PhotoRenderOptions& o) {
+  return renderView(body, PhotoView::Dorsal, o);
 }
 
 }  // namespace bodymodel

@@ -113,7 +113,9 @@ std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& fil
                   {"bit_depth", photo->bitDepth},
                   {"px_per_mm", photo->pxPerMm},
                   {"grid_mm", photo->gridMm},
-                  {"view", "lateral: the undistorted x-z silhouette, snout left, dorsal up"},
+                  {"view", photo->view == PhotoView::Lateral ? "lateral: the undistorted x-z silhouette, snout left, dorsal up"
+                                                             : "dorsal: the undistorted x-y silhouette seen from above, snout left, "
+                                                               "the fish's right (+y) up; body_to_grid maps body (x, y)"},
                   {"pixel_convention", "x right, y down, pixel centres at integer coordinates (OpenCV)"},
                   {"body_to_grid", rows(photo->bodyToGrid)},
                   {"grid_to_pixel", rows(photo->gridToPixel)},
@@ -125,7 +127,20 @@ std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& fil
                                        {"radius_px", photo->lens.radius},
                                        {"model", "image = c + (ideal - c)*(1 + k1*r^2), r = |ideal - c|/radius_px"}}},
                   {"outline_px", outline},
-                  {"outline_note", "the silhouette in image pixels: dorsal edge snout -> tail, then ventral edge tail -> snout"}};
+                  {"outline_note", photo->view == PhotoView::Lateral
+                                       ? "the silhouette in image pixels: dorsal edge snout -> tail, then ventral edge tail -> snout"
+                                       : "the silhouette in image pixels: right side (+y) snout -> tail, then left side tail -> snout"}};
+    if (photo->cameraHeightMm > 0.0)
+      j["photo"]["parallax"] = {
+          {"camera_height_mm", photo->cameraHeightMm},
+          {"lift_mm", photo->liftMm},
+          {"nadir_grid_mm", {photo->nadirGridMm.x(), photo->nadirGridMm.y()}},
+          {"model", photo->view == PhotoView::Lateral
+                        ? "the outline lies d = half-width(x) + lift_mm above the grid (the widest point's |y|); the camera sees "
+                          "a grid-plane point g of it at c + (g - c)*D/(D - d), c = nadir_grid_mm, D = camera_height_mm; "
+                          "body_to_grid places the true (orthographic) outline, outline_px is what the camera sees"
+                        : "the outline lies d = z_widest(x) - z_v(x) + lift_mm above the grid (the widest point above the "
+                          "ventral edge); seen at c + (g - c)*D/(D - d); outline_px is what the camera sees"}};
   }
   return j.dump(2) + "\n";
 }

@@ -73,6 +73,35 @@ TEST(Silhouette, HoldsOnColourSixteenBitStrongLightAndShadow) {
   EXPECT_LE(b.truthToDetected, 1.0);
 }
 
+TEST(Silhouette, MeanBoundaryErrorIsUnderOnePixelOnADorsalPhoto) {
+  for (std::uint64_t seed : {1, 2}) {
+    PhotoRenderOptions render;
+    render.seed = seed;
+    const LateralPhoto truth = renderDorsalPhoto(truthBody(), render);
+    const photo::Image image = asImage(truth, "dorsal.png");
+    const photo::GridCalibration c = photo::calibrateGrid(image);
+    const photo::Silhouette s = photo::findSilhouette(image, c);
+    // Truth → detected where the fish is at least 1 mm wide (the opening that removes the
+    // 0.3 mm grid lines, 9 px, removes the thinner tail too: its last ~11 mm).
+    std::vector<Eigen::Vector2d> truthPoints;
+    double openedFromMm = truthBody().length();
+    for (const auto& p : truthBody().dorsalOutline(400)) {
+      if (2.0 * std::abs(p.y()) >= 1.0 || p.x() < 20.0)
+        truthPoints.push_back(truth.bodyToImage(p));
+      else
+        openedFromMm = std::min(openedFromMm, p.x());
+    }
+    const double detectedToTruth = meanDistance(s.outlinePx, truth.outlinePx), truthToDetected = meanDistance(truthPoints, s.outlinePx);
+    std::printf("dorsal seed %llu: %zu outline points, mean error %.3f px (truth -> outline %.3f px, from the snout to x = %.1f mm), "
+                "calibration rms %.3f px, %d of %d intersections\n",
+                static_cast<unsigned long long>(seed), s.outlinePx.size(), detectedToTruth, truthToDetected, openedFromMm, c.rmsPx,
+                c.intersectionsUsed, c.intersectionsFound);
+    EXPECT_LE(detectedToTruth, 1.0) << "seed " << seed;
+    EXPECT_LE(truthToDetected, 1.0) << "seed " << seed;
+    EXPECT_LE(c.rmsPx, 0.3) << "seed " << seed;
+  }
+}
+
 TEST(Silhouette, NoFishIsAnInputErrorNamingThePhoto) {
   photo::Image paper;
   paper.source = "empty-paper.png";

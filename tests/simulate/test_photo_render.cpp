@@ -5,7 +5,9 @@
 // grey/colour, PNG and JPEG files; determinism; truth.json's photo block.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -257,4 +259,106 @@ TEST(PhotoRender, RejectsBadOptionsAndUnwritablePaths) {
   EXPECT_THROW(writePng(photo(), "/nonexistent-dir/x.png"), Error);
   EXPECT_THROW(writeJpeg(photo(), "/nonexistent-dir/x.jpg"), Error);
   EXPECT_THROW(writeJpeg(photo(), "/tmp/x.jpg", 0), Error);
+}
+
+TEST(PhotoRender, TheBodysWidestPointAndDorsalOutline) {
+  const ParametricBody::Widest at25 = body().widestPoint(25.0);
+  EXPECT_NEAR(at25.halfWidth, 5.95, 0.01);  // docs/simulate.md: maximum half-width 5.95 mm at x ≈ 25 mm
+  for (double x : {10.0, 57.0, 120.0}) {
+    const ParametricBody::Widest w = body().widestPoint(x);
+    for (double theta = 0.05; theta < 3.1; theta += 0.05) EXPECT_LE(body().pointAtX(x, theta).y(), w.halfWidth + 1e-9) << x;
+    EXPECT_GT(w.z, body().ventralZ(x));
+    EXPECT_LT(w.z, body().dorsalZ(x));
+  }
+  EXPECT_EQ(body().widestPoint(0.0).halfWidth, 0.0);
+  EXPECT_EQ(body().widestPoint(body().length()).halfWidth, 0.0);
+  const auto outline = body().dorsalOutline(100);
+  ASSERT_EQ(outline.size(), 198u);
+  EXPECT_NEAR(outline[0].norm(), 0.0, 1e-12);
+  EXPECT_NEAR(outline[99].x(), body().length(), 1e-9);
+  for (std::size_t i = 1; i < 99; ++i) EXPECT_NEAR(outline[i].y(), -outline[197 - i + 1].y(), 1e-12);
+}
+
+TEST(PhotoRender, TheDorsalPhotoShowsTheWidthProfile) {
+  PhotoRenderOptions o;
+  o.seed = 3;
+  const LateralPhoto top = renderDorsalPhoto(body(), o);
+  EXPECT_EQ(top.view, PhotoView::Dorsal);
+  EXPECT_EQ(top.width, photo().width);
+  EXPECT_EQ(top.outlinePx.size(), body().dorsalOutline().size());
+  const auto atTop = [&](double x, double y) { return sample(top, top.bodyToImage({x, y})); };
+  // Across the body at each station: dark inside |y| < half-width, paper outside, the edge
+  // (half-way level) within 0.2 mm of the half-width where the fish is at least 3 mm wide,
+  // within 0.5 mm where it is thinner (as the lateral photo's edges).
+  double worst = 0.0, worstThin = 0.0;
+  for (double x = 10.0; x <= 170.0; x += 10.0) {
+    const double w = body().widestPoint(x).halfWidth;
+    double paper = 0.0;
+    for (double d = 1.5; d <= 4.0; d += 0.05) paper = std::max(paper, atTop(x, w + d));
+    // The fish just inside the edge (its pattern changes across the back: a highlight may lie
+    // mid-way), then a walk out from there to the first crossing of the half-way level.
+    std::vector<double> near;
+    for (double d = 0.2; d <= 0.4001; d += 0.05) near.push_back(atTop(x, w - d));
+    std::sort(near.begin(), near.end());
+    const double inside = near[near.size() / 2];
+    double y = w - 0.6;
+    while (atTop(x, y) < 0.5 * (inside + paper) && y < w + 3.0) y += 0.01;
+    EXPECT_LT(atTop(x, 0.0), paper - 60.0) << x;
+    (2.0 * w >= 3.0 ? worst : worstThin) = std::max(2.0 * w >= 3.0 ? worst : worstThin, std::abs(y - w));
+  }
+  std::printf("dorsal photo: edge within %.3f mm of the half-width where at least 3 mm wide, %.3f mm where thinner (x = 10..170 mm)\n",
+              worst, worstThin);
+  EXPECT_LT(worst, 0.2);
+  EXPECT_LT(worstThin, 0.5);
+  // Shaded as the back: darker along the midline than toward the flanks.
+  EXPECT_LT(atTop(60.0, 0.0), atTop(60.0, 0.7 * body().widestPoint(60.0).halfWidth));
+}
+
+TEST(PhotoRender, ParallaxMagnifiesTheOutlineAboutTheNadir) {
+  PhotoRenderOptions o;
+  o.cameraHeightMm = 300.0;
+  o.liftMm = 2.0;
+  const LateralPhoto seen = renderLateralPhoto(body(), o);
+  EXPECT_EQ(seen.cameraHeightMm, 300.0);
+  const Eigen::Vector2d nadir = seen.nadirGridMm;
+  EXPECT_LT((seen.gridToImage(nadir) - seen.lens.centre).norm(), 1e-6);  // under the image centre
+  // Each outline point is seen farther from the nadir by d/(D − d) of its distance, in the
+  // same direction; the grid is where it was (same placement and camera as without parallax).
+  const Eigen::Matrix3d pixelToGrid = seen.gridToPixel.inverse();
+  const auto outline = body().lateralOutline();
+  double worst = 0.0, largest = 0.0;
+  for (std::size_t i = 0; i < outline.size(); i += 10) {
+    const Eigen::Vector2d g = applyHomography(seen.bodyToGrid, outline[i]);
+    const Eigen::Vector2d s = applyHomography(pixelToGrid, seen.lens.undistort(seen.outlinePx[i]));
+    const double d = body().widestPoint(outline[i].x()).halfWidth + 2.0;
+    const Eigen::Vector2d expected = (g - nadir) * (d / (300.0 - d));
+    worst = std::max(worst, (s - g - expected).norm());
+    largest = std::max(largest, (s - g).norm());
+  }
+  std::printf("parallax (camera 300 mm, lift 2 mm): outline moved by up to %.3f mm, off the model by %.2g mm\n", largest, worst);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(largest, 1.5);
+  EXPECT_LT((seen.gridToPixel - photo().gridToPixel).norm(), 1e-12);
+  // The paper far from the fish is the same picture; the fish is not.
+  EXPECT_EQ(seen.grey(40, 40), photo().grey(40, 40));
+  EXPECT_NE(seen.samples, photo().samples);
+  // truth.json says so.
+  PhotoTruth t;
+  t.cameraHeightMm = seen.cameraHeightMm;
+  t.liftMm = seen.liftMm;
+  t.nadirGridMm = nadir;
+  const auto j = nlohmann::json::parse(simulationTruthJson(simulateCast(), TruthFiles{}, t))["photo"];
+  EXPECT_EQ(j["parallax"]["camera_height_mm"].get<double>(), 300.0);
+  EXPECT_EQ(j["parallax"]["lift_mm"].get<double>(), 2.0);
+  EXPECT_NEAR(j["parallax"]["nadir_grid_mm"][0].get<double>(), nadir.x(), 1e-12);
+  t.cameraHeightMm = 0.0;
+  EXPECT_FALSE(nlohmann::json::parse(simulationTruthJson(simulateCast(), TruthFiles{}, t))["photo"].contains("parallax"));
+  // A camera too close, a negative height or lift: input errors.
+  o.cameraHeightMm = 10.0;
+  EXPECT_THROW(renderLateralPhoto(body(), o), Error);
+  o.cameraHeightMm = -1.0;
+  EXPECT_THROW(renderLateralPhoto(body(), o), Error);
+  o.cameraHeightMm = 300.0;
+  o.liftMm = -1.0;
+  EXPECT_THROW(renderLateralPhoto(body(), o), Error);
 }

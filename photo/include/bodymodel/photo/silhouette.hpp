@@ -48,4 +48,8 @@ Silhouette findSilhouette(const Image& image, const GridCalibration& calibration
 // The same in pixels only (outlineMm empty): for a photo without a grid.
 Silhouette findSilhouettePx(const Image& image, const SilhouetteOptions& options = {});
 
+// The fish's length on the photo: the outline's extent in mm along its principal axis (0 without
+// an outline in mm). For checkGridSpacing (grid_calibration.hpp).
+double silhouetteLengthMm(const Silhouette& silhouette);
+
 }  // namespace bodymodel::photo

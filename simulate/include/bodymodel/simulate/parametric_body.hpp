@@ -97,6 +97,17 @@ class ParametricBody {
   // ventral rail tail → snout (cosine-spaced x, `samplesPerRail` points each, the tips once).
   std::vector<Eigen::Vector2d> lateralOutline(int samplesPerRail = 1000) const;
 
+  // The section's widest point at x (its largest |y|; the body is symmetric in y): its
+  // half-width and its height z. Zero width at and beyond the tips.
+  struct Widest {
+    double halfWidth = 0.0, z = 0.0;
+  };
+  Widest widestPoint(double x) const;
+
+  // The dorsal (x–y) silhouette, seen from above, as a closed polygon: the right side (+y)
+  // snout → tail, then the left side tail → snout (cosine-spaced x as lateralOutline).
+  std::vector<Eigen::Vector2d> dorsalOutline(int samplesPerSide = 1000) const;
+
   // Distance from p (body frame, mm) to the surface, by local minimization near x = p.x.
   // Accurate to ~1e-6 mm for points within a few mm of the surface.
   double distanceTo(const Point3& p) const;

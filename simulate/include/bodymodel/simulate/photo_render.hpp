@@ -11,6 +11,13 @@
 // Deterministic for a seed. The exact mapping from body-frame millimetres to pixels and the
 // outline in pixels are returned, so that calibration and segmentation can be tested.
 //
+// Two views: lateral (the fish on its side, its x–z silhouette) and dorsal (seen from above,
+// its x–y silhouette: the width profile). Parallax (cameraHeightMm > 0): the outline lies
+// above the grid — the widest extent's height above the fish's lowest side, plus liftMm — and
+// a camera at that height above the grid sees it magnified about its nadir (the grid point
+// under the image centre): seen = c + (g − c)·D/(D − d). Without it (the default) the
+// outline lies in the grid plane.
+//
 // Frames: body (x, z) mm (the lateral silhouette, x toward the tail, z dorsal) → grid-plane mm
 // (a rigid 2-D placement of the fish on the grid: small seeded tilt and shift; grid lines at
 // multiples of gridMm, origin at the grid's lower-left corner, z up) → ideal pixels by a
@@ -56,20 +63,33 @@ struct PhotoRenderOptions {
   bool colour = false;             // RGB (a warm paper, blue-grey lines, a brown fish) or grey
   int bitDepth = 8;                // 8 or 16 bits per sample
   int supersample = 4;             // anti-aliasing of edges and lines: 1..8
+  double cameraHeightMm = 0.0;     // parallax: the camera this far above the grid (0: none, the outline in the grid plane)
+  double liftMm = 0.0;             // ... and the fish's lowest side this far above the grid (it floats)
 };
 
+enum class PhotoView {
+  Lateral,  // the fish on its side: body (x, z), snout left, dorsal up
+  Dorsal,   // seen from above: body (x, y), snout left, the fish's right (+y) up
+};
+
+// A rendered reference photo, lateral or dorsal (the name is the first view's).
 struct LateralPhoto {
+  PhotoView view = PhotoView::Lateral;
   int width = 0, height = 0;
   int channels = 1;                // 1 grey, 3 RGB
   int bitDepth = 8;                // 8: samples 0..255; 16: 0..65535
   std::vector<std::uint16_t> samples;  // row-major, channels interleaved (R, G, B)
-  Eigen::Matrix3d bodyToGrid = Eigen::Matrix3d::Identity();   // homogeneous 2-D, body (x, z) mm → grid mm
+  Eigen::Matrix3d bodyToGrid = Eigen::Matrix3d::Identity();   // homogeneous 2-D, body (x, z) mm (dorsal: (x, y)) → grid mm
   Eigen::Matrix3d gridToPixel = Eigen::Matrix3d::Identity();  // homography, grid mm → ideal (undistorted) pixel
   Eigen::Matrix3d bodyToPixel = Eigen::Matrix3d::Identity();  // gridToPixel · bodyToGrid
   RadialDistortion lens;                                      // ideal pixel → image pixel
-  std::vector<Eigen::Vector2d> outlinePx;  // the silhouette in image pixels (dense: 1000 points per rail)
+  std::vector<Eigen::Vector2d> outlinePx;  // the silhouette in image pixels as the camera sees it (with the
+                                           // parallax, if any; dense: 1000 points per rail)
+  double cameraHeightMm = 0.0, liftMm = 0.0;           // the parallax (0: none), as rendered
+  Eigen::Vector2d nadirGridMm = Eigen::Vector2d::Zero();  // the grid point under the image centre
 
-  // Body (x, z) mm and grid mm → image pixel, through the homography and the lens.
+  // Body (x, z) mm and grid mm → image pixel, through the homography and the lens, in the grid
+  // plane (without the parallax).
   Eigen::Vector2d bodyToImage(const Eigen::Vector2d& body) const;
   Eigen::Vector2d gridToImage(const Eigen::Vector2d& grid) const;
   // The grey level at a pixel (channel average), 0..1 of the full scale.
@@ -80,6 +100,15 @@ struct LateralPhoto {
 // placed at the grid centre before the tilt and shift). Throws an Input error for options out
 // of range.
 LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOptions& options = {});
+// The same seen from above: the dorsal silhouette (the width profile), shaded as the back
+// (darkest along the midline, paler toward the flanks), with the eyes on both sides, the same
+// pattern, grid and camera.
+LateralPhoto renderDorsalPhoto(const ParametricBody& body, const PhotoRenderOptions& options = {});
+
+// The outline's height above the grid at body x in a view, as the renderer's parallax uses it:
+// lateral, the widest point's half-width; dorsal, the widest point's height above the ventral
+// edge; plus the lift.
+double heightAboveGridMm(const ParametricBody& body, PhotoView view, double x, double liftMm);
 
 // PNG (8 or 16 bit, grey or RGB); throws an Io error naming the path when it cannot be written.
 void writePng(const LateralPhoto& photo, const std::filesystem::path& path);

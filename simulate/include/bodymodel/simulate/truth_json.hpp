@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bodymodel/simulate/lens_distortion.hpp"
+#include "bodymodel/simulate/photo_render.hpp"
 #include "bodymodel/simulate/simulate_cast.hpp"
 
 namespace bodymodel {
@@ -22,8 +23,11 @@ struct PhotoTruth {
   Eigen::Matrix3d gridToPixel = Eigen::Matrix3d::Identity();  // grid mm → pixel (homography)
   Eigen::Matrix3d bodyToPixel = Eigen::Matrix3d::Identity();  // body (x, z) mm → ideal pixel
   RadialDistortion lens;                                      // ideal pixel → image pixel
-  std::vector<Eigen::Vector2d> outlinePx;                     // the silhouette in image pixels
+  std::vector<Eigen::Vector2d> outlinePx;                     // the silhouette in image pixels (as seen: with the parallax)
   int channels = 1, bitDepth = 8;
+  PhotoView view = PhotoView::Lateral;                        // lateral (x–z) or dorsal (x–y, file photo-dorsal.png)
+  double cameraHeightMm = 0.0, liftMm = 0.0;                  // the parallax rendered (0: none; no "parallax" block)
+  Eigen::Vector2d nadirGridMm = Eigen::Vector2d::Zero();      // the camera's nadir on the grid
 };
 
 struct TruthFiles {
