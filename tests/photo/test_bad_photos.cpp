@@ -4,6 +4,7 @@
 // empty, truncated and damaged files: test_read_photo.cpp.)
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <functional>
 
 #include "bodymodel/error.hpp"
@@ -53,6 +54,7 @@ TEST(BadPhotos, AGridSpacingThatContradictsTheBodyLengthSaysWhichSpacingWouldAgr
   const photo::GridCalibration c = photo::calibrateGrid(image);
   const photo::Silhouette s = photo::findSilhouette(image, c);
   const double length = photo::silhouetteLengthMm(s);
+  std::printf("5 mm grid read as 10 mm: the fish is %.1f mm long on the photo (specimen %.0f mm)\n", length, truthBody().length());
   EXPECT_NEAR(length, 2.0 * truthBody().length(), 4.0);  // twice the fish: the tail filament's last mm are opened away
   expectInputError([&] { photo::checkGridSpacing(image.source, c.gridMm, length, truthBody().length()); }, "fine-grid.png",
                    {"the grid spacing contradicts the body length", "a spacing of 5", "mm would agree", "set photos.grid_mm"});

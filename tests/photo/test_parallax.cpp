@@ -100,33 +100,43 @@ TEST(Parallax, KnownPointsAndTheInverse) {
 }
 
 TEST(Parallax, BringsARenderedSilhouetteBackOntoTheRails) {
-  PhotoRenderOptions render;
-  render.cameraHeightMm = 300.0;  // a 50 mm lens on a full-frame camera framing the 226 mm grid
-  const LateralPhoto seen = renderLateralPhoto(truthBody(), render);
-  const photo::Image image = asImage(seen, "parallax.png");
-  const photo::GridCalibration c = photo::calibrateGrid(image);
-  const photo::Silhouette s = photo::findSilhouette(image, c);
-  std::vector<Eigen::Vector2d> truthMm;  // the rails' true outline on the grid
-  for (const auto& p : truthBody().lateralOutline()) truthMm.push_back(applyHomography(seen.bodyToGrid, p));
-  photo::ParallaxOptions o;
-  o.cameraHeightMm = render.cameraHeightMm;
-  const auto corrected = photo::correctParallax(s.outlineMm, c, truthProfile(seen), o);
-  const Deviation before = deviation(s.outlineMm, truthMm, seen), after = deviation(corrected, truthMm, seen);
-  const double trueHeight = truthBody().height(57.0);
-  const double heightBefore = heightAt(s.outlineMm, seen, 57.0) - trueHeight, heightAfter = heightAt(corrected, seen, 57.0) - trueHeight;
-  std::printf("camera 300 mm: silhouette to the rails' outline, mean %.3f mm, 95 %% %.3f mm, worst %.3f mm, height at x = 57 mm %+.3f mm; "
-              "corrected mean %.3f mm, 95 %% %.3f mm, worst %.3f mm, height %+.3f mm (nadir at %.2f, %.2f mm, found %.2f, %.2f)\n",
-              before.mean, before.p95, before.worst, heightBefore, after.mean, after.p95, after.worst, heightAfter, seen.nadirGridMm.x(),
-              seen.nadirGridMm.y(), c.imageToGrid(c.centre).x(), c.imageToGrid(c.centre).y());
-  // Uncorrected: the outline is magnified, up to ~0.7 mm off across it, the body 0.5 mm too high.
-  EXPECT_GT(before.p95, 0.5);
-  EXPECT_GT(before.worst, 0.6);
-  EXPECT_GT(heightBefore, 0.4);
-  // Corrected: back within the silhouette's own error (0.01 mm mean on photos without parallax).
-  EXPECT_LE(after.mean, 0.03);
-  EXPECT_LE(after.p95, 0.1);
-  EXPECT_LT(std::abs(heightAfter), 0.05);
-  EXPECT_LT((c.imageToGrid(c.centre) - seen.nadirGridMm).norm(), 0.05);
+  struct Camera {
+    double heightMm, liftMm;
+  };
+  // 300 mm: a 50 mm lens on a full-frame camera framing the 226 mm grid; 500 mm over a fish
+  // floating 3 mm above the grid.
+  for (const Camera camera : {Camera{300.0, 0.0}, Camera{500.0, 3.0}}) {
+    PhotoRenderOptions render;
+    render.cameraHeightMm = camera.heightMm;
+    render.liftMm = camera.liftMm;
+    const LateralPhoto seen = renderLateralPhoto(truthBody(), render);
+    const photo::Image image = asImage(seen, "parallax.png");
+    const photo::GridCalibration c = photo::calibrateGrid(image);
+    const photo::Silhouette s = photo::findSilhouette(image, c);
+    std::vector<Eigen::Vector2d> truthMm;  // the rails' true outline on the grid
+    for (const auto& p : truthBody().lateralOutline()) truthMm.push_back(applyHomography(seen.bodyToGrid, p));
+    photo::ParallaxOptions o;
+    o.cameraHeightMm = camera.heightMm;
+    o.liftMm = camera.liftMm;
+    const auto corrected = photo::correctParallax(s.outlineMm, c, truthProfile(seen), o);
+    const Deviation before = deviation(s.outlineMm, truthMm, seen), after = deviation(corrected, truthMm, seen);
+    const double trueHeight = truthBody().height(57.0);
+    const double heightBefore = heightAt(s.outlineMm, seen, 57.0) - trueHeight, heightAfter = heightAt(corrected, seen, 57.0) - trueHeight;
+    std::printf("camera %.0f mm, lift %.0f mm: silhouette to the rails' outline, mean %.3f mm, 95 %% %.3f mm, worst %.3f mm, height at "
+                "x = 57 mm %+.3f mm; corrected mean %.3f mm, 95 %% %.3f mm, worst %.3f mm, height %+.3f mm (nadir at %.2f, %.2f mm, "
+                "found %.2f, %.2f)\n",
+                camera.heightMm, camera.liftMm, before.mean, before.p95, before.worst, heightBefore, after.mean, after.p95, after.worst,
+                heightAfter, seen.nadirGridMm.x(), seen.nadirGridMm.y(), c.imageToGrid(c.centre).x(), c.imageToGrid(c.centre).y());
+    // Uncorrected: the outline is magnified, up to ~0.7 mm off across it, the body 0.5 mm too high.
+    EXPECT_GT(before.p95, 0.5);
+    EXPECT_GT(before.worst, 0.6);
+    EXPECT_GT(heightBefore, 0.4);
+    // Corrected: back within the silhouette's own error (0.01 mm mean on photos without parallax).
+    EXPECT_LE(after.mean, 0.03);
+    EXPECT_LE(after.p95, 0.1);
+    EXPECT_LT(std::abs(heightAfter), 0.05);
+    EXPECT_LT((c.imageToGrid(c.centre) - seen.nadirGridMm).norm(), 0.05);
+  }
 }
 
 TEST(Parallax, BadParametersAreInputErrorsNamingThePhoto) {
