@@ -1,5 +1,6 @@
 // The fish's silhouette on rendered photos against the renderer's outline: mean boundary
-// error in pixels both ways, the outline in mm; no fish, two blobs, a fish cut by the border.
+// error in pixels both ways, the outline in mm, on side and top (dorsal) photos; no fish, two
+// blobs, a fish cut by the border.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -2,7 +2,8 @@
 // truth profile; the grid lies where the mapping says, all around the fish and faintly through
 // its rim; the lens bends straight grid lines as recorded; the fish is textured (darker back,
 // lighter belly, an eye, pale patches, highlights) and casts a slight shadow; 8/16 bit,
-// grey/colour, PNG and JPEG files; determinism; truth.json's photo block.
+// grey/colour, PNG and JPEG files; determinism; truth.json's photo block; the body's widest
+// point and dorsal outline; the top (dorsal) photo's edges; the parallax's magnification.
 #include <gtest/gtest.h>
 
 #include <algorithm>
