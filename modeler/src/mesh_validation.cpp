@@ -24,7 +24,6 @@
 #include <limits>
 #include <numeric>
 #include <string>
-#include <unordered_map>
 #include <thread>
 #include <vector>
 
@@ -51,10 +50,13 @@ void checkIndices(const Mesh& mesh) {
 
 // --- Edge statistics on the faces as stored -------------------------------------------
 
+// Every use of an edge by a face: the edge as its lower and higher vertex index, and whether
+// the face runs it backward (from the higher to the lower). Sorted, the uses of one edge lie
+// together: sorting is several times faster than a hash map of the edges on a print mesh.
 struct EdgeUse {
-  std::uint32_t faces = 0;
-  std::uint32_t forward = 0;   // run from the lower to the higher vertex index
-  std::uint32_t backward = 0;  // run from the higher to the lower
+  std::uint64_t key;
+  bool backward;
+  bool operator<(const EdgeUse& other) const { return key != other.key ? key < other.key : backward < other.backward; }
 };
 
 std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
@@ -62,25 +64,28 @@ std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
 }
 
 void countEdges(const Mesh& mesh, MeshValidation& out) {
-  std::unordered_map<std::uint64_t, EdgeUse> uses;
-  uses.reserve(mesh.faces.size() * 3);
+  std::vector<EdgeUse> uses;
+  uses.reserve(mesh.faces.size() * 4);
   for (const Mesh::Face& f : mesh.faces) {
     const int n = cornerCount(f);
     for (int k = 0; k < n; ++k) {
       const std::uint32_t a = f[k], b = f[(k + 1) % n];
       if (a == b) continue;  // a collapsed corner: the face is degenerate, not an edge
-      EdgeUse& use = uses[edgeKey(a, b)];
-      ++use.faces;
-      ++(a < b ? use.forward : use.backward);
+      uses.push_back({edgeKey(a, b), a > b});
     }
   }
-  out.edges = uses.size();
+  std::sort(uses.begin(), uses.end());
   bool consistent = true;
   out.shortestEdge = uses.empty() ? 0.0 : std::numeric_limits<double>::infinity();
-  for (const auto& [key, use] : uses) {
-    if (use.faces == 1) ++out.boundaryEdges;
-    if (use.faces >= 3) ++out.nonManifoldEdges;
-    if (use.forward > 1 || use.backward > 1) consistent = false;
+  for (std::size_t first = 0, last; first < uses.size(); first = last) {
+    std::size_t backward = 0;
+    for (last = first; last < uses.size() && uses[last].key == uses[first].key; ++last) backward += uses[last].backward;
+    const std::size_t faces = last - first, forward = faces - backward;
+    ++out.edges;
+    if (faces == 1) ++out.boundaryEdges;
+    if (faces >= 3) ++out.nonManifoldEdges;
+    if (forward > 1 || backward > 1) consistent = false;
+    const std::uint64_t key = uses[first].key;
     const double length =
         (mesh.vertices[static_cast<std::uint32_t>(key >> 32)] - mesh.vertices[static_cast<std::uint32_t>(key)]).norm();
     out.shortestEdge = std::min(out.shortestEdge, length);
@@ -89,39 +94,60 @@ void countEdges(const Mesh& mesh, MeshValidation& out) {
   out.consistentlyOriented = consistent && !mesh.faces.empty();
 }
 
-// A vertex is manifold when its faces form one fan: faces joined through the edges at
-// the vertex make one group. Also counts unreferenced vertices.
-void countVertexFans(const Mesh& mesh, MeshValidation& out) {
+// The corners of the faces grouped by vertex: those at vertex v are corners[offsets[v]] up to
+// corners[offsets[v + 1]], each with the vertices before and after it around its face.
+struct CornersByVertex {
   struct Corner {
     std::uint32_t prev, next;
   };
-  std::vector<std::vector<Corner>> corners(mesh.vertices.size());
+  std::vector<std::size_t> offsets;
+  std::vector<Corner> corners;
+};
+
+CornersByVertex cornersByVertex(const Mesh& mesh) {
+  CornersByVertex c;
+  c.offsets.assign(mesh.vertices.size() + 1, 0);
+  for (const Mesh::Face& f : mesh.faces)
+    for (int k = 0; k < cornerCount(f); ++k) ++c.offsets[f[k] + 1];
+  std::partial_sum(c.offsets.begin(), c.offsets.end(), c.offsets.begin());
+  c.corners.resize(c.offsets.back());
+  std::vector<std::size_t> filled(c.offsets.begin(), c.offsets.end() - 1);
   for (const Mesh::Face& f : mesh.faces) {
     const int n = cornerCount(f);
-    for (int k = 0; k < n; ++k) corners[f[k]].push_back({f[(k + n - 1) % n], f[(k + 1) % n]});
+    for (int k = 0; k < n; ++k) c.corners[filled[f[k]]++] = {f[(k + n - 1) % n], f[(k + 1) % n]};
   }
+  return c;
+}
+
+// A vertex is manifold when its faces form one fan: faces joined through the edges at
+// the vertex make one group. Also counts unreferenced vertices.
+void countVertexFans(const Mesh& mesh, MeshValidation& out) {
+  const CornersByVertex all = cornersByVertex(mesh);
   std::vector<std::size_t> parent;
-  std::unordered_map<std::uint32_t, std::size_t> firstCornerAt;  // neighbour vertex → a corner touching it
-  for (const auto& around : corners) {
-    if (around.empty()) {
+  std::vector<std::pair<std::uint32_t, std::size_t>> touching;  // (neighbour vertex, corner), sorted
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    const std::size_t begin = all.offsets[v], count = all.offsets[v + 1] - begin;
+    if (count == 0) {
       ++out.unreferencedVertices;
       continue;
     }
-    parent.resize(around.size());
+    parent.resize(count);
     std::iota(parent.begin(), parent.end(), std::size_t{0});
     const auto find = [&](std::size_t i) {
       while (parent[i] != i) i = parent[i] = parent[parent[i]];
       return i;
     };
-    firstCornerAt.clear();
-    for (std::size_t c = 0; c < around.size(); ++c) {
-      for (std::uint32_t neighbour : {around[c].prev, around[c].next}) {
-        const auto [it, inserted] = firstCornerAt.try_emplace(neighbour, c);
-        if (!inserted) parent[find(c)] = find(it->second);
-      }
+    // Corners that touch the same neighbour share an edge at v: one group.
+    touching.clear();
+    for (std::size_t c = 0; c < count; ++c) {
+      touching.emplace_back(all.corners[begin + c].prev, c);
+      touching.emplace_back(all.corners[begin + c].next, c);
     }
+    std::sort(touching.begin(), touching.end());
+    for (std::size_t i = 1; i < touching.size(); ++i)
+      if (touching[i].first == touching[i - 1].first) parent[find(touching[i].second)] = find(touching[i - 1].second);
     std::size_t fans = 0;
-    for (std::size_t c = 0; c < around.size(); ++c) fans += find(c) == c;
+    for (std::size_t c = 0; c < count; ++c) fans += find(c) == c;
     if (fans > 1) ++out.nonManifoldVertices;
   }
 }
