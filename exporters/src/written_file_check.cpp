@@ -515,7 +515,9 @@ MeshValidation validationOf(const Mesh& written, const MeshValidation& inMemory)
   MeshValidationOptions options;
   options.checkSelfIntersections = false;
   options.threads = 1;
-  MeshValidation v = validateMesh(written, options);
+  // expectSameMesh proved the faces the same, and `of` shares a validation only between
+  // files that have the mesh's vertex count: the written mesh is the mesh with moved vertices.
+  MeshValidation v = validateMovedMesh(written, inMemory, options);
   v.selfIntersectionsChecked = inMemory.selfIntersectionsChecked;
   v.selfIntersecting = inMemory.selfIntersecting;
   return v;

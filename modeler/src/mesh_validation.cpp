@@ -329,6 +329,47 @@ void analyseWithCgal(const Mesh& mesh, const MeshValidationOptions& options, Mes
   }
 }
 
+// Degenerate faces, signed volume and bounding box, from the faces as stored.
+void measureFaces(const Mesh& mesh, double degenerateToleranceMm, MeshValidation& out) {
+  bool anyVertex = false;
+  for (const Mesh::Face& f : mesh.faces) {
+    if (degenerateFace(mesh, f, degenerateToleranceMm)) ++out.degenerateFaces;
+    const auto& v = mesh.vertices;
+    out.signedVolume += v[f[0]].dot(v[f[1]].cross(v[f[2]])) / 6.0;
+    if (!Mesh::isTriangle(f)) out.signedVolume += v[f[0]].dot(v[f[2]].cross(v[f[3]])) / 6.0;
+    for (int k = 0; k < cornerCount(f); ++k) {
+      out.boxMin = anyVertex ? out.boxMin.cwiseMin(v[f[k]]) : v[f[k]];
+      out.boxMax = anyVertex ? out.boxMax.cwiseMax(v[f[k]]) : v[f[k]];
+      anyVertex = true;
+    }
+  }
+}
+
+// The shortest and longest edge, from the faces' sides (every edge is a side of a face).
+void measureEdges(const Mesh& mesh, MeshValidation& out) {
+  out.shortestEdge = out.edges == 0 ? 0.0 : std::numeric_limits<double>::infinity();
+  out.longestEdge = 0.0;
+  for (const Mesh::Face& f : mesh.faces) {
+    const int n = cornerCount(f);
+    for (int k = 0; k < n; ++k) {
+      const std::uint32_t a = f[k], b = f[(k + 1) % n];
+      if (a == b) continue;
+      const double length = (mesh.vertices[std::min(a, b)] - mesh.vertices[std::max(a, b)]).norm();
+      out.shortestEdge = std::min(out.shortestEdge, length);
+      out.longestEdge = std::max(out.longestEdge, length);
+    }
+  }
+}
+
+// The area of the triangulated faces, as CGAL's area of its polygon mesh sums it.
+double triangleArea(const Mesh& mesh) {
+  const TriangleSoup soup = triangulatedSoup(mesh);
+  double area = 0.0;
+  for (const auto& t : soup.triangles)
+    area += std::sqrt(Kernel::Compute_squared_area_3()(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]]));
+  return area;
+}
+
 }  // namespace
 
 MeshValidation validateMesh(const Mesh& mesh, const MeshValidationOptions& options) {
@@ -342,21 +383,28 @@ MeshValidation validateMesh(const Mesh& mesh, const MeshValidationOptions& optio
   countEdges(mesh, out);
   countVertexFans(mesh, out);
   out.manifold = out.nonManifoldEdges == 0 && out.nonManifoldVertices == 0 && !mesh.faces.empty();
-
-  bool anyVertex = false;
-  for (const Mesh::Face& f : mesh.faces) {
-    if (degenerateFace(mesh, f, options.degenerateToleranceMm)) ++out.degenerateFaces;
-    const auto& v = mesh.vertices;
-    out.signedVolume += v[f[0]].dot(v[f[1]].cross(v[f[2]])) / 6.0;
-    if (!Mesh::isTriangle(f)) out.signedVolume += v[f[0]].dot(v[f[2]].cross(v[f[3]])) / 6.0;
-    for (int k = 0; k < cornerCount(f); ++k) {
-      out.boxMin = anyVertex ? out.boxMin.cwiseMin(v[f[k]]) : v[f[k]];
-      out.boxMax = anyVertex ? out.boxMax.cwiseMax(v[f[k]]) : v[f[k]];
-      anyVertex = true;
-    }
-  }
-
+  measureFaces(mesh, options.degenerateToleranceMm, out);
   analyseWithCgal(mesh, options, out);
+  return out;
+}
+
+MeshValidation validateMovedMesh(const Mesh& moved, const MeshValidation& original, const MeshValidationOptions& options) {
+  const bool oneOutwardTestedShell = original.closed && original.parts == 1 && original.consistentlyOriented;
+  if (!oneOutwardTestedShell || moved.vertices.size() != original.vertices || moved.faces.size() != original.faces)
+    return validateMesh(moved, options);
+  checkIndices(moved);
+  MeshValidation out = original;  // counts and topology: the same faces
+  out.degenerateFaces = 0;
+  out.signedVolume = 0.0;
+  measureFaces(moved, options.degenerateToleranceMm, out);
+  measureEdges(moved, out);
+  out.area = triangleArea(moved);
+  // One closed, consistently oriented shell (as in analyseWithCgal).
+  out.volume = std::abs(out.signedVolume);
+  out.orientedOutward = out.signedVolume > 0;
+  out.selfIntersectionsChecked = false;
+  out.selfIntersecting = false;
+  out.selfIntersectionAt.reset();
   return out;
 }
 

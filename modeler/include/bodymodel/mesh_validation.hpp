@@ -58,4 +58,12 @@ struct MeshValidation {
 // Throws a Geometry error when a face refers to a vertex the mesh does not have.
 MeshValidation validateMesh(const Mesh& mesh, const MeshValidationOptions& options = {});
 
+// The validation of `moved`: a mesh with the faces `original` was computed for, up to the
+// numbering of its vertices, and as many vertices, each moved (rounded to float32 by a file
+// format, say). Counts and topology are those of `original`; degenerate faces, volume, area,
+// edge lengths and the box are computed from `moved`'s positions. When `original` is not one
+// closed, consistently oriented shell (its orientation then needs CGAL) this is validateMesh.
+// Never tests self-intersections. About a tenth of validateMesh on a print mesh.
+MeshValidation validateMovedMesh(const Mesh& moved, const MeshValidation& original, const MeshValidationOptions& options = {});
+
 }  // namespace bodymodel
