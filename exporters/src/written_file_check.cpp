@@ -187,9 +187,10 @@ Mesh readStl(const std::string& bytes, const fs::path& file) {
   if (bytes.size() != 84 + 50ull * count)
     unlike(file, fmt::format("{} bytes, but its header promises {} triangles ({} bytes)", bytes.size(), count, 84 + 50ull * count));
   mesh.faces.reserve(count);
+  std::vector<std::uint32_t> corners;  // of one triangle; one buffer for all
   for (std::size_t t = 0; t < count; ++t) {
     const std::size_t at = 84 + 50 * t + 12;
-    std::vector<std::uint32_t> corners;
+    corners.clear();
     for (std::size_t k = 0; k < 3; ++k) {
       const std::size_t c = at + 12 * k;
       corners.push_back(merger.index({take<float>(bytes, c), take<float>(bytes, c + 4), take<float>(bytes, c + 8)}));
