@@ -39,7 +39,7 @@ struct PlannedOutput {
   std::function<void(const fs::path& file)> write;
   // Reads the written file back and throws an Io error naming it when it is not what was meant;
   // returns what gives the entry's fields as found in the file (counts and validation of a
-  // mesh), to be called once every file was checked (a validation may come from another thread).
+  // mesh), to be called once every file was checked.
   std::function<std::function<json()>(const fs::path& file)> verify;
 };
 
@@ -60,21 +60,14 @@ bool triangleFormat(OutputFormat format) {
 // The faces a file of `format` holds: triangles in triangle formats, the mesh's faces otherwise.
 std::size_t facesHeld(const MeshValidation& v, OutputFormat format) { return triangleFormat(format) ? v.triangles : v.faces; }
 
-using Validations = std::shared_ptr<detail::WrittenMeshValidations>;
-
 // How a mesh file is checked: read back, compared with `mesh`, its counts and validation taken
 // from what it holds.
-std::function<std::function<json()>(const fs::path&)> meshFileCheck(const Mesh& mesh, const MeshValidation& inMemory,
-                                                                    OutputFormat format, Validations validations) {
-  return [&mesh, &inMemory, format, validations](const fs::path& file) {
+std::function<std::function<json()>(const fs::path&)> meshFileCheck(const Mesh& mesh, const MeshValidation& inMemory) {
+  return [&mesh, &inMemory](const fs::path& file) {
     const Mesh written = detail::readWrittenMesh(file);
     detail::expectSameMesh(written, mesh, file);
-    const detail::MeshLayout layout = format == OutputFormat::StlAscii ? detail::MeshLayout::DecimalTriangles
-                                      : triangleFormat(format)          ? detail::MeshLayout::Float32Triangles
-                                                                        : detail::MeshLayout::Faces;
-    const std::shared_future<MeshValidation> validation = validations->of(written, mesh, layout, inMemory);
-    return std::function<json()>([validation] {
-      const MeshValidation& v = validation.get();
+    const MeshValidation v = detail::writtenMeshValidation(written, mesh, inMemory);
+    return std::function<json()>([v] {
       return json{{"faces", v.faces}, {"vertices", v.vertices}, {"validation", validationJson(v)}};
     });
   };
@@ -95,8 +88,7 @@ MeshWriteOptions meshOptions(const BodyModel& m, OutputFormat format) {
   return o;
 }
 
-void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMeshResult& g, const char* name,
-              const Validations& validations) {
+void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMeshResult& g, const char* name) {
   const std::string stem = fmt::format("{}-{}x{}", name, g.grid.stations, g.grid.around);
   for (OutputFormat f : m.recipe.formats) {
     if (!isMeshFormat(f)) continue;
@@ -106,7 +98,7 @@ void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMe
                {"validation", validationJson(g.validation)}};
     plan.push_back({path, std::move(entry), static_cast<double>(g.validation.triangles),
                     [&m, &g, f](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f)); },
-                    meshFileCheck(g.mesh, g.validation, f, validations)});
+                    meshFileCheck(g.mesh, g.validation)});
     if (f == OutputFormat::Gltf) {  // the buffer the .gltf refers to, written and checked with it
       const std::string buffer = fs::path(path).replace_extension(".bin").string();
       plan.push_back({buffer, json{{"path", buffer}, {"kind", "buffer"}, {"format", "bin"}, {"of", path}}, 0.0,
@@ -115,7 +107,7 @@ void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMe
   }
 }
 
-void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m, const Validations& validations) {
+void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m) {
   const MeshValidation& v = m.print.validation;
   for (OutputFormat f : {OutputFormat::Stl, OutputFormat::StlAscii, OutputFormat::ThreeMf}) {
     if (!m.recipe.formats.count(f)) continue;
@@ -124,7 +116,7 @@ void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m, const Valid
                {"vertices", v.vertices}, {"validation", validationJson(v)}};
     plan.push_back({path, std::move(entry), static_cast<double>(v.triangles),
                     [&m, f](const fs::path& file) { writeMesh(m.print.mesh.mesh, file, meshOptions(m, f)); },
-                    meshFileCheck(m.print.mesh.mesh, m.print.validation, f, validations)});
+                    meshFileCheck(m.print.mesh.mesh, m.print.validation)});
   }
 }
 
@@ -211,10 +203,9 @@ void planWarnings(std::vector<PlannedOutput>& plan, const BodyModel& m) {
 
 std::vector<PlannedOutput> plan(const BodyModel& m) {
   std::vector<PlannedOutput> p;
-  const auto validations = std::make_shared<detail::WrittenMeshValidations>();
-  planGrid(p, m, m.low, "low", validations);
-  planGrid(p, m, m.high, "high", validations);
-  planPrint(p, m, validations);
+  planGrid(p, m, m.low, "low");
+  planGrid(p, m, m.high, "high");
+  planPrint(p, m);
   planSolid(p, m);
   planWarnings(p, m);
   const std::string curves = curvesJson(m);

@@ -510,37 +510,17 @@ void expectSameMesh(const Mesh& written, const Mesh& mesh, const fs::path& file)
       if (!samePosition(written.vertices[v], mesh.vertices[v])) unlike(file, fmt::format("vertex {} differs from the mesh written", v));
 }
 
-namespace {
-
-MeshValidation validationOf(const Mesh& written, const MeshValidation& inMemory) {
+MeshValidation writtenMeshValidation(const Mesh& written, const Mesh& mesh, const MeshValidation& inMemory) {
   MeshValidationOptions options;
   options.checkSelfIntersections = false;
   options.threads = 1;
-  // expectSameMesh proved the faces the same, and `of` shares a validation only between
-  // files that have the mesh's vertex count: the written mesh is the mesh with moved vertices.
-  MeshValidation v = validateMovedMesh(written, inMemory, options);
+  // As many vertices: `written` is `mesh` with its vertices moved (and, in an STL, renumbered);
+  // fewer (STL merged some that float32 made equal): a mesh of its own.
+  MeshValidation v = written.vertices.size() == mesh.vertices.size() ? validateMovedMesh(written, inMemory, options)
+                                                                      : validateMesh(written, options);
   v.selfIntersectionsChecked = inMemory.selfIntersectionsChecked;
   v.selfIntersecting = inMemory.selfIntersecting;
   return v;
-}
-
-}  // namespace
-
-std::shared_future<MeshValidation> WrittenMeshValidations::of(const Mesh& written, const Mesh& mesh, MeshLayout layout,
-                                                              const MeshValidation& inMemory) {
-  std::promise<MeshValidation> mine;
-  std::shared_future<MeshValidation> result = mine.get_future().share();
-  if (written.vertices.size() == mesh.vertices.size()) {  // else STL merged some: a mesh of its own
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const auto [at, first] = computed_.try_emplace({&mesh, layout}, result);
-    if (!first) return at->second;
-  }
-  try {
-    mine.set_value(validationOf(written, inMemory));
-  } catch (...) {
-    mine.set_exception(std::current_exception());
-  }
-  return result;
 }
 
 void checkWrittenStep(const fs::path& file) {

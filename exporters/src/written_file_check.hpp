@@ -5,11 +5,7 @@
 // altered file is an Io error naming it, never a partial mesh. They are far cheaper than a
 // general reader (assimp needs ~90 ms and a child process for the sample's print.3mf).
 #include <filesystem>
-#include <future>
-#include <map>
-#include <mutex>
 #include <string_view>
-#include <utility>
 
 #include "bodymodel/mesh.hpp"
 #include "bodymodel/mesh_validation.hpp"
@@ -27,26 +23,14 @@ Mesh readWrittenMesh(const std::filesystem::path& file);
 // indexed formats the same vertices. Throws an Io error naming the file at the first difference.
 void expectSameMesh(const Mesh& written, const Mesh& mesh, const std::filesystem::path& file);
 
-// The validations of the meshes written files hold, computed from the files read back, but for
-// the self-intersection finding, taken from `inMemory` (the same faces, as expectSameMesh proved;
-// the test costs ~0.2 s on a print mesh and is not repeated on the float32 copy). Files that
-// hold the same mesh share one computation: a file whose faces matched `mesh` corner by corner
-// and that has as many vertices holds that mesh up to the numbering of its vertices (print.stl
-// and print.3mf), and no figure depends on the numbering. `layout` tells files apart that hold
-// `mesh` otherwise: its faces split or not, its positions float32 or decimal (ASCII STL).
-// Safe to call from several threads: the first caller for a mesh computes its validation, the
-// others get the future of it at once and need not wait while they have other files to write.
-enum class MeshLayout { Faces, Float32Triangles, DecimalTriangles };
-
-class WrittenMeshValidations {
- public:
-  std::shared_future<MeshValidation> of(const Mesh& written, const Mesh& mesh, MeshLayout layout,
-                                        const MeshValidation& inMemory);
-
- private:
-  std::mutex mutex_;
-  std::map<std::pair<const Mesh*, MeshLayout>, std::shared_future<MeshValidation>> computed_;
-};
+// The validation of the mesh a written file holds (`written`, read back, which expectSameMesh
+// proved to be `mesh` as the format holds it): counts and topology are `inMemory`'s (the same
+// faces), degenerate faces, volume, area, edges and box come from the positions as the file
+// holds them (float32, or decimal text), and the self-intersection finding is `inMemory`'s
+// (the test costs ~0.1 s on a print mesh and is not repeated on the copy). Each file has its
+// own: files of one mesh hold its positions rounded differently (print.stl float32, print.3mf
+// 10 digits; low.ply float32, low.obj decimal text of those).
+MeshValidation writtenMeshValidation(const Mesh& written, const Mesh& mesh, const MeshValidation& inMemory);
 
 // STEP: starts with "ISO-10303-21;" and ends with "END-ISO-10303-21;". IGES: 80-column records
 // whose terminate record counts as many records as the file holds. Io error naming the file.

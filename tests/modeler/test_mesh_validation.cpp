@@ -1,6 +1,7 @@
 // Mesh validation against shapes with known answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -71,6 +72,61 @@ TEST(MeshValidation, UvSphereApproachesTheSphere) {
   EXPECT_NEAR(*v.volume / test::sphereVolume(r), 1.0, 2e-3);
   EXPECT_LT(v.area, test::sphereArea(r));
   EXPECT_NEAR(v.area / test::sphereArea(r), 1.0, 2e-3);
+}
+
+// A copy with its vertices moved (rounded to float32, then one pulled outward) and renumbered
+// (reversed) has the figures a full validation of the copy finds, and the original's topology.
+TEST(MeshValidation, AMovedCopyIsMeasuredAtItsOwnPositions) {
+  const Mesh sphere = test::uvSphereMesh(20.0, 31, 64);
+  const MeshValidation original = validateMesh(sphere);
+  Mesh moved = sphere;
+  const std::size_t n = moved.vertices.size();
+  std::reverse(moved.vertices.begin(), moved.vertices.end());
+  for (auto& f : moved.faces)
+    for (int k = 0; k < (Mesh::isTriangle(f) ? 3 : 4); ++k) f[k] = static_cast<std::uint32_t>(n - 1 - f[k]);
+  for (auto& p : moved.vertices) p = p.cast<float>().cast<double>();
+  moved.vertices[n / 2] *= 1.5;  // one bump: volume, area, longest edge and box all change
+  MeshValidationOptions noSelfTest;
+  noSelfTest.checkSelfIntersections = false;
+  const MeshValidation expected = validateMesh(moved, noSelfTest);
+  const MeshValidation v = validateMovedMesh(moved, original, noSelfTest);
+  EXPECT_EQ(v.vertices, expected.vertices);
+  EXPECT_EQ(v.faces, expected.faces);
+  EXPECT_EQ(v.edges, expected.edges);
+  EXPECT_EQ(v.parts, expected.parts);
+  EXPECT_EQ(v.closed, expected.closed);
+  EXPECT_EQ(v.orientedOutward, expected.orientedOutward);
+  EXPECT_EQ(v.degenerateFaces, expected.degenerateFaces);
+  ASSERT_TRUE(v.volume && expected.volume);
+  EXPECT_EQ(*v.volume, *expected.volume);
+  EXPECT_GT(*v.volume, *original.volume);
+  EXPECT_EQ(v.signedVolume, expected.signedVolume);
+  EXPECT_DOUBLE_EQ(v.area, expected.area);
+  EXPECT_GT(v.area, original.area);
+  EXPECT_EQ(v.shortestEdge, expected.shortestEdge);
+  EXPECT_EQ(v.longestEdge, expected.longestEdge);
+  EXPECT_GT(v.longestEdge, original.longestEdge);
+  EXPECT_EQ(v.boxMin, expected.boxMin);
+  EXPECT_EQ(v.boxMax, expected.boxMax);
+  EXPECT_FALSE(v.selfIntersectionsChecked);
+}
+
+// A copy of a mesh that is not one closed, oriented shell is validated in full.
+TEST(MeshValidation, AMovedCopyOfTwoPartsIsValidatedInFull) {
+  Mesh two = cubeMesh(10.0);
+  const Mesh other = cubeMesh(10.0, {20, 0, 0});
+  const auto offset = static_cast<std::uint32_t>(two.vertices.size());
+  two.vertices.insert(two.vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (Mesh::Face f : other.faces) {
+    for (int k = 0; k < 4; ++k) f[k] += offset;
+    two.faces.push_back(f);
+  }
+  const MeshValidation original = validateMesh(two);
+  ASSERT_EQ(original.parts, 2u);
+  const MeshValidation v = validateMovedMesh(two, original);
+  EXPECT_EQ(v.parts, 2u);
+  EXPECT_TRUE(v.selfIntersectionsChecked);  // validateMesh with the options given
+  EXPECT_NEAR(*v.volume, 2000.0, 1e-9);
 }
 
 TEST(MeshValidation, AHoleIsNotClosedAndItsRimIsCounted) {
