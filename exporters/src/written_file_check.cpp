@@ -187,9 +187,10 @@ Mesh readStl(const std::string& bytes, const fs::path& file) {
   if (bytes.size() != 84 + 50ull * count)
     unlike(file, fmt::format("{} bytes, but its header promises {} triangles ({} bytes)", bytes.size(), count, 84 + 50ull * count));
   mesh.faces.reserve(count);
+  std::vector<std::uint32_t> corners;  // of one triangle; one buffer for all
   for (std::size_t t = 0; t < count; ++t) {
     const std::size_t at = 84 + 50 * t + 12;
-    std::vector<std::uint32_t> corners;
+    corners.clear();
     for (std::size_t k = 0; k < 3; ++k) {
       const std::size_t c = at + 12 * k;
       corners.push_back(merger.index({take<float>(bytes, c), take<float>(bytes, c + 4), take<float>(bytes, c + 8)}));
@@ -509,35 +510,17 @@ void expectSameMesh(const Mesh& written, const Mesh& mesh, const fs::path& file)
       if (!samePosition(written.vertices[v], mesh.vertices[v])) unlike(file, fmt::format("vertex {} differs from the mesh written", v));
 }
 
-namespace {
-
-MeshValidation validationOf(const Mesh& written, const MeshValidation& inMemory) {
+MeshValidation writtenMeshValidation(const Mesh& written, const Mesh& mesh, const MeshValidation& inMemory) {
   MeshValidationOptions options;
   options.checkSelfIntersections = false;
   options.threads = 1;
-  MeshValidation v = validateMesh(written, options);
+  // As many vertices: `written` is `mesh` with its vertices moved (and, in an STL, renumbered);
+  // fewer (STL merged some that float32 made equal): a mesh of its own.
+  MeshValidation v = written.vertices.size() == mesh.vertices.size() ? validateMovedMesh(written, inMemory, options)
+                                                                      : validateMesh(written, options);
   v.selfIntersectionsChecked = inMemory.selfIntersectionsChecked;
   v.selfIntersecting = inMemory.selfIntersecting;
   return v;
-}
-
-}  // namespace
-
-std::shared_future<MeshValidation> WrittenMeshValidations::of(const Mesh& written, const Mesh& mesh, MeshLayout layout,
-                                                              const MeshValidation& inMemory) {
-  std::promise<MeshValidation> mine;
-  std::shared_future<MeshValidation> result = mine.get_future().share();
-  if (written.vertices.size() == mesh.vertices.size()) {  // else STL merged some: a mesh of its own
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const auto [at, first] = computed_.try_emplace({&mesh, layout}, result);
-    if (!first) return at->second;
-  }
-  try {
-    mine.set_value(validationOf(written, inMemory));
-  } catch (...) {
-    mine.set_exception(std::current_exception());
-  }
-  return result;
 }
 
 void checkWrittenStep(const fs::path& file) {
