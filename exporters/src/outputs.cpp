@@ -18,12 +18,15 @@
 #include "bodymodel/exporters/cad_writers.hpp"
 #include "bodymodel/exporters/mesh_writers.hpp"
 #include "bodymodel/exporters/output_folder.hpp"
+#include "bodymodel/exporters/report.hpp"
 #include "bodymodel/exporters/validation_json.hpp"
 #include "bodymodel/text_file.hpp"
 #include "bodymodel/tracking/model_from_build.hpp"
 #include "bodymodel/tracking/tracking_json.hpp"
 #include "bodymodel/version.hpp"
 #include "bodymodel/warning_summary.hpp"
+#include "curve_points_json.hpp"
+#include "sha256.hpp"
 #include "written_file_check.hpp"
 
 namespace bodymodel {
@@ -309,15 +312,36 @@ double roundedMs(double ms) { return std::round(ms * 10) / 10; }
 
 std::string curvesJson(const BodyModel& m) {
   json doc{{"body_length_mm", m.curves.bodyLengthMm}, {"curves", curveList(m.curves)}};
+  detail::addCurvePoints(doc, m);
   putWarnings(doc, summariseWarnings(m.warnings), false);
   return doc.dump(2) + "\n";
 }
 
 namespace {
 
+// Every file the build read (sessions, recipe, photos) with its SHA-256; null for one that can
+// no longer be read.
+json inputChecksums(const BodyModel& m) {
+  std::vector<fs::path> files = m.recipe.input.files;
+  if (!m.recipe.file.empty()) files.push_back(m.recipe.file);
+  for (const auto& photo : {m.recipe.photos.lateral, m.recipe.photos.dorsal})
+    if (photo) files.push_back(*photo);
+  json list = json::array();
+  for (const auto& f : files) {
+    json sha = nullptr;
+    try {
+      sha = detail::fileSha256Hex(f);
+    } catch (const Error&) {
+    }
+    list.push_back({{"path", f.string()}, {"sha256", sha}});
+  }
+  return list;
+}
+
 std::string manifestText(const BodyModel& m, const std::vector<json>& entries, double writeMs) {
   json outputs = json::array();
   for (const auto& entry : entries) outputs.push_back(entry);
+  outputs.push_back({{"path", "report.html"}, {"kind", "report"}, {"format", "html"}});  // written from the others
   json inputs = json::array();
   for (const auto& p : m.recipe.input.files) inputs.push_back(p.string());
   json timings = json::object();
@@ -327,6 +351,7 @@ std::string manifestText(const BodyModel& m, const std::vector<json>& entries, d
   manifest["specimen"] = m.recipe.specimenName();
   manifest["tool"] = fmt::format("bodymodel {}", versionString());
   manifest["inputs"] = inputs;
+  manifest["input_checksums"] = inputChecksums(m);
   manifest["units"] = "mm";
   manifest["frame"] = "body: origin at the snout tip, +x toward the tail tip, +z dorsal, +y the fish's right";
   manifest["body_length_mm"] = m.curves.bodyLengthMm;
@@ -389,6 +414,11 @@ std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, c
     writeTextFile(staging / "manifest.json", manifest);
     if (options.afterEachWrite) options.afterEachWrite(staging / "manifest.json");
     detail::checkWrittenText(staging / "manifest.json", manifest);
+    // From the files just written, as `bodymodel report` makes it again.
+    const std::string report = reportHtml(staging);
+    writeTextFile(staging / "report.html", report);
+    if (options.afterEachWrite) options.afterEachWrite(staging / "report.html");
+    detail::checkWrittenText(staging / "report.html", report);
   } catch (const Error& e) {
     // Name the file the user asked for, not the staging folder it was being written in.
     const std::string where = e.where().file;
@@ -398,6 +428,7 @@ std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, c
   folder.commit("manifest.json");
   std::vector<std::string> paths;
   for (const auto& o : outputs) paths.push_back(o.path);
+  paths.push_back("report.html");
   paths.push_back("manifest.json");
   return paths;
 }

@@ -11,6 +11,7 @@ void addSimulateCommand(CLI::App& app);
 void addBuildCommand(CLI::App& app);
 void addInspectCommand(CLI::App& app);
 void addPoseCommand(CLI::App& app);
+void addReportCommand(CLI::App& app);
 // `bodymodel help [COMMAND]`: the help of the program or of one command.
 void addHelpCommand(CLI::App& app);
 

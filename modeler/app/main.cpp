@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   bodymodel::app::addBuildCommand(app);
   bodymodel::app::addInspectCommand(app);
   bodymodel::app::addPoseCommand(app);
+  bodymodel::app::addReportCommand(app);
   bodymodel::app::addHelpCommand(app);
   // Usage errors look like every other error: "error: ..." on stderr, exit status 2.
   app.failure_message([](const CLI::App* failed, const CLI::Error& e) {

@@ -101,6 +101,7 @@ SurfaceDeviation measureDeviation(const Geom_BSplineSurface& surface, const Curv
   result.points = all.size();
   result.rmsMm = all.empty() ? 0.0 : std::sqrt(sumAll / all.size());
   for (const auto& c : result.curves) result.maxMm = std::max(result.maxMm, c.maxMm);
+  result.each = all;
   std::stable_sort(all.begin(), all.end(), [](const PointDeviation& a, const PointDeviation& b) { return a.distanceMm > b.distanceMm; });
   all.resize(std::min<std::size_t>(all.size(), 10));
   result.worst = std::move(all);

@@ -58,6 +58,7 @@ struct SurfaceDeviation {
   double maxMm = 0.0;
   std::vector<CurveDeviation> curves;  // dorsal rail, ventral rail, then sections snout -> tail
   std::vector<PointDeviation> worst;   // the largest first, at most 10
+  std::vector<PointDeviation> each;    // every point, in the order of `curves` and their points
 };
 
 struct BodySurface {
