@@ -63,6 +63,14 @@ if(NOT BODYMODEL_BUILD_FUZZERS)
   set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 600 RESOURCE_LOCK bodymodel_install)
 endif()
 
+# report.html in a real browser: headless Chromium over the DevTools protocol (Debian's chromium
+# and python3-websocket, scripts/debian-packages.txt); skipped (exit 77) when chromium is absent.
+# Debian's python3, which has python3-websocket (a python3 first on PATH may not).
+add_test(NAME report_browser
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/exporters/browser/report_browser_test.py
+    --program $<TARGET_FILE:bodymodel> --recipe ${PROJECT_SOURCE_DIR}/samples/albifrons/recipe.toml)
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS browser)
+
 add_subdirectory(fuzz)
 
 # The full property set: 50 simulated operators per body (the default suite runs 10 per body),

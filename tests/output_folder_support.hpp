@@ -59,15 +59,27 @@ inline const nlohmann::json* manifestOutput(const nlohmann::json& manifest, cons
   return nullptr;
 }
 
+// report.html without its timings table (the one part of it that the manifest's timings make
+// differ from run to run); the text as it is when it has none.
+inline std::string reportWithoutTimings(const std::string& html) {
+  const auto start = html.find("<section id=\"timings\">");
+  if (start == std::string::npos) return html;
+  const auto end = html.find("</section>", start);
+  return html.substr(0, start) + (end == std::string::npos ? "" : html.substr(end));
+}
+
 // Expects every file of folder `a` but manifest.json (which carries timings) to have the same
-// bytes in folder `b`; returns how many files were compared.
+// bytes in folder `b`, report.html but for its timings table; returns how many files were compared.
 inline std::size_t expectSameFilesButManifest(const std::filesystem::path& a, const std::filesystem::path& b) {
   const auto bytes = fileBytes;
   std::size_t compared = 0;
   for (const auto& entry : std::filesystem::directory_iterator(a)) {
     const std::string name = entry.path().filename().string();
     if (name == "manifest.json") continue;
-    EXPECT_EQ(bytes(entry.path()), bytes(b / name)) << name;
+    if (name == "report.html")
+      EXPECT_EQ(reportWithoutTimings(bytes(entry.path())), reportWithoutTimings(bytes(b / name))) << name;
+    else
+      EXPECT_EQ(bytes(entry.path()), bytes(b / name)) << name;
     ++compared;
   }
   return compared;

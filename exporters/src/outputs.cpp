@@ -225,6 +225,11 @@ std::vector<PlannedOutput> plan(const BodyModel& m) {
                json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
                0.0, [curves](const fs::path& file) { writeTextFile(file, curves); },
                plainCheck([curves](const fs::path& file) { detail::checkWrittenText(file, curves); })});
+  const std::string points = detail::pointsJson(m);
+  p.push_back({"points.json",
+               json{{"path", "points.json"}, {"kind", "points"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
+               0.0, [points](const fs::path& file) { writeTextFile(file, points); },
+               plainCheck([points](const fs::path& file) { detail::checkWrittenText(file, points); })});
   planTracking(p, m);
   return p;
 }
@@ -312,7 +317,6 @@ double roundedMs(double ms) { return std::round(ms * 10) / 10; }
 
 std::string curvesJson(const BodyModel& m) {
   json doc{{"body_length_mm", m.curves.bodyLengthMm}, {"curves", curveList(m.curves)}};
-  detail::addCurvePoints(doc, m);
   putWarnings(doc, summariseWarnings(m.warnings), false);
   return doc.dump(2) + "\n";
 }

@@ -65,6 +65,7 @@ ReportFolder readFolder(const fs::path& folder) {
   ReportFolder f;
   f.manifest = readJson(folder / "manifest.json");
   if (fs::exists(folder / "curves.json")) f.curves = readJson(folder / "curves.json");
+  if (fs::exists(folder / "points.json")) f.points = readJson(folder / "points.json");
   f.low = meshFile(folder, f.manifest, "grid-mesh", "low-");
   f.high = meshFile(folder, f.manifest, "grid-mesh", "high-");
   f.print = meshFile(folder, f.manifest, "print-mesh", "print");

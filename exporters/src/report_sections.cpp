@@ -61,14 +61,16 @@ struct DigitizedPointView {
 
 std::vector<DigitizedPointView> digitizedPoints(const json& curve) {
   std::vector<DigitizedPointView> points;
-  for (const auto& p : field(curve, "digitized")) {
+  for (const auto& p : field(curve, "points")) {
     const json& d = field(p, "surface_mm");
     points.push_back({field(p, "at").get<std::string>(), point(p["mm"]), d.is_number() ? d.get<double>() : -1.0});
   }
   return points;
 }
 
+// curves.json's figures of each curve, and points.json's points of each curve.
 const json& curveList(const ReportFolder& f) { return field(f.curves, "curves"); }
+const json& pointCurves(const ReportFolder& f) { return field(f.points, "curves"); }
 
 Box meshBox(const Mesh& mesh) {
   Box box;
@@ -136,9 +138,9 @@ std::string viewerSection(const ReportFolder& f) {
 
 std::string curvesSection(const ReportFolder& f, double pxPerMm) {
   std::string t = "<section id=\"curves\"><h2>Digitized curves</h2>\n";
-  const json& curves = curveList(f);
-  if (!curves.is_array() || curves.empty()) return t + missing("curves.json lists no curves.") + "</section>\n";
-  const json& removed = field(f.curves, "removed_points");
+  const json& curves = pointCurves(f);
+  if (!curves.is_array() || curves.empty()) return t + missing("No points.json in the folder: no points to draw.") + "</section>\n";
+  const json& removed = field(f.points, "removed_points");
   Box box;
   for (const auto& c : curves)
     for (const auto& p : digitizedPoints(c)) box.add(p.position);
@@ -222,7 +224,7 @@ std::string fitSection(const ReportFolder& f, double pxPerMm) {
   std::string t = "<section id=\"fit\"><h2>Surface against the digitized points</h2>\n";
   const Mesh& surface = f.high.mesh.faces.empty() ? f.low.mesh : f.high.mesh;
   std::vector<DigitizedPointView> points;
-  for (const auto& c : curveList(f))
+  for (const auto& c : pointCurves(f))
     for (const auto& p : digitizedPoints(c))
       if (p.surfaceMm >= 0) points.push_back(p);
   if (surface.faces.empty() || points.empty())

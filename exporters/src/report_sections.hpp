@@ -18,6 +18,7 @@ struct MeshFile {
 struct ReportFolder {
   nlohmann::ordered_json manifest;
   nlohmann::ordered_json curves;  // curves.json; null when the folder has none
+  nlohmann::ordered_json points;  // points.json; null when the folder has none
   MeshFile low, high, print;
   std::optional<tracking::TrackingModel> tracking;
   std::optional<std::string> correctionsCsv;  // corrections.csv as read

@@ -126,7 +126,7 @@ void Figure::scaleBar() {
 }
 
 std::string Figure::svg() const {
-  return fmt::format("<svg id=\"{}\" class=\"figure view-{}\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" "
+  return fmt::format("<svg id=\"{}\" class=\"figure view-{}\" xmlns=\"http://www.w3.org/2000/svg\" font-family=\"sans-serif\" width=\"{}\" height=\"{}\" "
                      "viewBox=\"0 0 {} {}\">\n{}</svg>\n",
                      id_, viewName(view_), px(width_), px(height_), px(width_), px(height_), body_);
 }

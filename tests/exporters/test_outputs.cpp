@@ -102,7 +102,7 @@ TEST(Outputs, FormatsOfTheRecipeDecideTheFiles) {
   const fs::path out = scratch("formats");
   const auto paths = writeOutputs(m, out);
   EXPECT_EQ(paths, (std::vector<std::string>{"low-15x6.obj", "low-15x6-ascii.stl", "high-70x22.obj", "high-70x22-ascii.stl",
-                                            "print-ascii.stl", "curves.json", "tracking.json", "manifest.json"}));
+                                            "print-ascii.stl", "curves.json", "points.json", "tracking.json", "report.html", "manifest.json"}));
   fs::remove_all(out);
 }
 

@@ -4,7 +4,9 @@
 //   print.stl / print-ascii.stl / print.3mf   the print mesh
 //   surface.step, surface.igs  the closed solid
 //   curves.json                the faired curves, their figures and the warnings
+//   points.json                every digitized point (body frame, distance to the surface), the removed ones
 //   tracking.json              the poseable tracking model of the low mesh (docs/tracking.md)
+//   report.html                figures, tables and a 3-D view of the others (report.hpp), made last
 //   manifest.json              every output with its counts and validation, the fit, timings
 //   warnings.txt               more than 30 warnings only: each one (at most 10,000 lines)
 // Files go to a temporary sibling folder; each is read back and compared with what was meant

@@ -1,7 +1,7 @@
 #pragma once
 // report.html: one self-contained page that shows what a build made (docs/report.md). It is
-// made from the files of an output folder only (manifest.json, curves.json, the grid and print
-// mesh files, tracking.json, and corrections.csv and correction.png when the build has them),
+// made from the files of an output folder only (manifest.json, curves.json, points.json, the grid
+// and print mesh files, tracking.json, and corrections.csv and correction.png when the build has them),
 // so `bodymodel report DIR` makes the same bytes as the build wrote. No network: the style,
 // the figures (SVG) and the 3-D view (a small WebGL script) are all inside the page.
 #include <filesystem>
