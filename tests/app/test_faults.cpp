@@ -46,8 +46,10 @@ Files filesIn(const fs::path& folder) {
   return files;
 }
 
-// Every file but manifest.json (its timings differ from run to run); the manifest must name bodymodel.
+// Every file but manifest.json (its timings differ from run to run), report.html without its
+// table of those timings; the manifest must name bodymodel.
 Files withoutManifest(Files files) {
+  if (files.count("report.html")) files["report.html"] = bodymodel::test::reportWithoutTimings(files["report.html"]);
   if (files.count("manifest.json")) {
     const auto manifest = nlohmann::json::parse(files["manifest.json"], nullptr, false);
     EXPECT_FALSE(manifest.is_discarded()) << "a manifest that does not parse";
@@ -106,10 +108,10 @@ TEST(BuildFaults, AFullDiskIsExit2NamingTheDestinationAndLeavesTheOldOutputAsItW
   const References& ref = references();
   const fs::path out = mountPoint / "out";
   int failed = 0, written = 0;
-  // Sizes from far too small to just enough (the new set takes about 6 MB), with and without an
-  // earlier output (about 100 KB) in place.
+  // Sizes from far too small to just enough (the new set takes about 8.6 MB, report.html 2 MB
+  // of it), with and without an earlier output (about 100 KB) in place.
   for (const bool withOld : {false, true}) {
-    for (const int kib : {16, 150, 900, 2600, 4300, 5000, 5500, 5800, 6000, 6200, 6600, 8000}) {
+    for (const int kib : {16, 150, 900, 2600, 4300, 5500, 6600, 7600, 8200, 8600, 9200, 10500}) {
       SCOPED_TRACE((withOld ? "over an earlier output, " : "") + std::to_string(kib) + " KiB");
       const SmallDisk disk(mountPoint, kib);
       ASSERT_TRUE(disk.mounted());
