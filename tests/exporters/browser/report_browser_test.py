@@ -16,7 +16,6 @@ import base64
 import json
 import os
 import shutil
-import socket
 import struct
 import subprocess
 import sys
@@ -263,6 +262,11 @@ def main():
     if not chromium:
         print("SKIP: chromium is not installed (scripts/install-deps installs it from scripts/debian-packages.txt)")
         return SKIP
+    try:
+        import websocket  # noqa: F401 (python3-websocket, used by DevTools)
+    except ImportError:
+        print("FAIL: python3-websocket is missing (scripts/install-deps installs it from scripts/debian-packages.txt)")
+        return 1
     work = tempfile.mkdtemp(prefix="bodymodel-report-browser-")
     browser = None
     try:
@@ -286,8 +290,8 @@ def main():
         if not failures:
             print("report.html passes in", subprocess.run([chromium, "--version"], capture_output=True, text=True).stdout.strip())
         return 1 if failures else 0
-    except (AssertionError, OSError, socket.timeout, subprocess.SubprocessError) as e:
-        print("FAIL:", e)
+    except Exception as e:  # a timeout of the DevTools connection, a browser that died: a failure, said once
+        print(f"FAIL: {type(e).__name__}: {e}")
         return 1
     finally:
         if browser is not None:
