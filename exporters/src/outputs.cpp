@@ -26,7 +26,7 @@
 #include "bodymodel/version.hpp"
 #include "bodymodel/warning_summary.hpp"
 #include "curve_points_json.hpp"
-#include "sha256.hpp"
+#include "input_checksums.hpp"
 #include "written_file_check.hpp"
 
 namespace bodymodel {
@@ -323,25 +323,6 @@ std::string curvesJson(const BodyModel& m) {
 
 namespace {
 
-// Every file the build read (sessions, recipe, photos) with its SHA-256; null for one that can
-// no longer be read.
-json inputChecksums(const BodyModel& m) {
-  std::vector<fs::path> files = m.recipe.input.files;
-  if (!m.recipe.file.empty()) files.push_back(m.recipe.file);
-  for (const auto& photo : {m.recipe.photos.lateral, m.recipe.photos.dorsal})
-    if (photo) files.push_back(*photo);
-  json list = json::array();
-  for (const auto& f : files) {
-    json sha = nullptr;
-    try {
-      sha = detail::fileSha256Hex(f);
-    } catch (const Error&) {
-    }
-    list.push_back({{"path", f.string()}, {"sha256", sha}});
-  }
-  return list;
-}
-
 std::string manifestText(const BodyModel& m, const std::vector<json>& entries, double writeMs) {
   json outputs = json::array();
   for (const auto& entry : entries) outputs.push_back(entry);
@@ -355,7 +336,7 @@ std::string manifestText(const BodyModel& m, const std::vector<json>& entries, d
   manifest["specimen"] = m.recipe.specimenName();
   manifest["tool"] = fmt::format("bodymodel {}", versionString());
   manifest["inputs"] = inputs;
-  manifest["input_checksums"] = inputChecksums(m);
+  manifest["input_checksums"] = detail::inputChecksums(m);
   manifest["units"] = "mm";
   manifest["frame"] = "body: origin at the snout tip, +x toward the tail tip, +z dorsal, +y the fish's right";
   manifest["body_length_mm"] = m.curves.bodyLengthMm;
