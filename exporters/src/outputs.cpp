@@ -18,6 +18,7 @@
 #include "bodymodel/exporters/cad_writers.hpp"
 #include "bodymodel/exporters/mesh_writers.hpp"
 #include "bodymodel/exporters/output_folder.hpp"
+#include "bodymodel/exporters/report.hpp"
 #include "bodymodel/exporters/validation_json.hpp"
 #include "bodymodel/text_file.hpp"
 #include "bodymodel/tracking/electrosensory.hpp"
@@ -25,6 +26,8 @@
 #include "bodymodel/tracking/tracking_json.hpp"
 #include "bodymodel/version.hpp"
 #include "bodymodel/warning_summary.hpp"
+#include "curve_points_json.hpp"
+#include "input_checksums.hpp"
 #include "written_file_check.hpp"
 
 namespace bodymodel {
@@ -233,6 +236,11 @@ std::vector<PlannedOutput> plan(const BodyModel& m) {
                json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
                0.0, [curves](const fs::path& file) { writeTextFile(file, curves); },
                plainCheck([curves](const fs::path& file) { detail::checkWrittenText(file, curves); })});
+  const std::string points = detail::pointsJson(m);
+  p.push_back({"points.json",
+               json{{"path", "points.json"}, {"kind", "points"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
+               0.0, [points](const fs::path& file) { writeTextFile(file, points); },
+               plainCheck([points](const fs::path& file) { detail::checkWrittenText(file, points); })});
   planTracking(p, m);
   planElectrosensoryTables(p, m);
   return p;
@@ -330,6 +338,7 @@ namespace {
 std::string manifestText(const BodyModel& m, const std::vector<json>& entries, double writeMs) {
   json outputs = json::array();
   for (const auto& entry : entries) outputs.push_back(entry);
+  outputs.push_back({{"path", "report.html"}, {"kind", "report"}, {"format", "html"}});  // written from the others
   json inputs = json::array();
   for (const auto& p : m.recipe.input.files) inputs.push_back(p.string());
   json timings = json::object();
@@ -339,6 +348,7 @@ std::string manifestText(const BodyModel& m, const std::vector<json>& entries, d
   manifest["specimen"] = m.recipe.specimenName();
   manifest["tool"] = fmt::format("bodymodel {}", versionString());
   manifest["inputs"] = inputs;
+  manifest["input_checksums"] = detail::inputChecksums(m);
   manifest["units"] = "mm";
   manifest["frame"] = "body: origin at the snout tip, +x toward the tail tip, +z dorsal, +y the fish's right";
   manifest["body_length_mm"] = m.curves.bodyLengthMm;
@@ -401,6 +411,11 @@ std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, c
     writeTextFile(staging / "manifest.json", manifest);
     if (options.afterEachWrite) options.afterEachWrite(staging / "manifest.json");
     detail::checkWrittenText(staging / "manifest.json", manifest);
+    // From the files just written, as `bodymodel report` makes it again.
+    const std::string report = reportHtml(staging);
+    writeTextFile(staging / "report.html", report);
+    if (options.afterEachWrite) options.afterEachWrite(staging / "report.html");
+    detail::checkWrittenText(staging / "report.html", report);
   } catch (const Error& e) {
     // Name the file the user asked for, not the staging folder it was being written in.
     const std::string where = e.where().file;
@@ -410,6 +425,7 @@ std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, c
   folder.commit("manifest.json");
   std::vector<std::string> paths;
   for (const auto& o : outputs) paths.push_back(o.path);
+  paths.push_back("report.html");
   paths.push_back("manifest.json");
   return paths;
 }
