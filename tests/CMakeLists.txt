@@ -31,7 +31,7 @@ bodymodel_add_suite(test_importers importers bodymodel::importers
   TKXSBase TKSTEP TKIGES TKSTEPBase TKXDESTEP TKXDEIGES)
 bodymodel_add_suite(test_exporters exporters bodymodel::exporters bodymodel::tracking bodymodel::pipeline bodymodel::importers bodymodel::simulate
   TKXSBase TKSTEP TKIGES TKSTEPBase TKBO assimp::assimp OpenMeshCore CGAL::CGAL nlohmann_json::nlohmann_json ZLIB::ZLIB)
-bodymodel_add_suite(test_pipeline pipeline bodymodel::pipeline)
+bodymodel_add_suite(test_pipeline pipeline bodymodel::pipeline bodymodel::exporters bodymodel::simulate CGAL::CGAL)
 bodymodel_add_suite(test_tracking tracking bodymodel::tracking bodymodel::pipeline bodymodel::importers nlohmann_json::nlohmann_json)
 bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)
 # Reading, calibrating and segmenting the simulator's photos.
@@ -70,3 +70,7 @@ add_subdirectory(fuzz)
 # (`ctest -LE "fuzz|property"`); run it with `ctest -L property`.
 add_test(NAME operator_sessions_50 COMMAND test_realdata --gtest_filter=*OperatorSessions* --gtest_also_run_disabled_tests)
 set_tests_properties(operator_sessions_50 PROPERTIES ENVIRONMENT BODYMODEL_PROPERTY_SESSIONS=50 LABELS property TIMEOUT 3600)
+# The correction against photos on 12 simulated casts of two species (the default suite runs 4;
+# tests/pipeline/test_photo_correction.cpp), about 6 minutes: `ctest -L correction`.
+add_test(NAME photo_correction_12 COMMAND test_pipeline --gtest_filter=*TwelveCasts* --gtest_also_run_disabled_tests)
+set_tests_properties(photo_correction_12 PROPERTIES LABELS "property;correction" TIMEOUT 1800)

@@ -209,6 +209,36 @@ void planWarnings(std::vector<PlannedOutput>& plan, const BodyModel& m) {
                   plainCheck([text](const fs::path& file) { detail::checkWrittenText(file, *text); })});
 }
 
+void planCorrection(std::vector<PlannedOutput>& plan, const BodyModel& m) {
+  if (!m.correction) return;
+  const std::string text = correctionsCsv(m);
+  plan.push_back({"corrections.csv",
+                  json{{"path", "corrections.csv"}, {"kind", "corrections"}, {"format", "csv"}, {"stations", m.correction->table.size()}},
+                  0.0, [text](const fs::path& file) { writeTextFile(file, text); },
+                  plainCheck([text](const fs::path& file) { detail::checkWrittenText(file, text); })});
+}
+
+json correctionJson(const BodyModel& m) {
+  const PhotoCorrection& c = *m.correction;
+  json stations = json::array();
+  for (std::size_t i = 0; i < c.table.size(); ++i) {
+    const CorrectionStation& s = c.table[i];
+    stations.push_back({{"section", m.curves.sections[i].name}, {"x_mm", s.xMm}, {"dorsal_measured_mm", s.measuredDorsalMm},
+                        {"ventral_measured_mm", s.measuredVentralMm}, {"dorsal_mm", s.dorsalMm}, {"ventral_mm", s.ventralMm},
+                        {"midline_offset_mm", s.midlineOffsetMm}, {"scale_above", s.scaleAbove}, {"scale_below", s.scaleBelow},
+                        {"tolerance_mm", s.toleranceMm}, {"applied", c.applied && s.applied}});
+  }
+  return {{"photo", c.photo},
+          {"applied", c.applied && c.correction.any()},
+          {"registration", {{"scale", c.registrationScale}, {"rms_mm", c.registrationRmsMm}, {"mirrored_rms_mm", c.mirroredRmsMm},
+                            {"photo_length_mm", c.photoLengthMm}}},
+          {"uncertainty_mm", {{"photo", c.correction.photoToleranceMm}, {"calibration_rms", c.calibrationRmsMm},
+                              {"silhouette", c.silhouetteAccuracyMm}, {"comparison", c.correction.toleranceMm},
+                              {"tilt_rad", c.correction.tiltUncertainty}}},
+          {"max_move_mm", c.applied ? c.correction.maxMoveMm : 0.0},
+          {"stations", stations}};
+}
+
 std::vector<PlannedOutput> plan(const BodyModel& m) {
   std::vector<PlannedOutput> p;
   const auto validations = std::make_shared<detail::WrittenMeshValidations>();
@@ -217,6 +247,7 @@ std::vector<PlannedOutput> plan(const BodyModel& m) {
   planPrint(p, m, validations);
   planSolid(p, m);
   planWarnings(p, m);
+  planCorrection(p, m);
   const std::string curves = curvesJson(m);
   p.push_back({"curves.json",
                json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
@@ -307,6 +338,22 @@ double roundedMs(double ms) { return std::round(ms * 10) / 10; }
 
 }  // namespace
 
+std::string correctionsCsv(const BodyModel& m) {
+  if (!m.correction) return {};
+  const PhotoCorrection& c = *m.correction;
+  std::string text = "section,x_mm,dorsal_measured_mm,ventral_measured_mm,dorsal_mm,ventral_mm,midline_offset_mm,scale_above,"
+                     "scale_below,tolerance_mm,applied\n";
+  for (std::size_t i = 0; i < c.table.size(); ++i) {
+    const CorrectionStation& s = c.table[i];
+    std::string name;
+    for (char ch : m.curves.sections[i].name) name += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    text += fmt::format("\"{}\",{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{}\n", name, s.xMm,
+                        s.measuredDorsalMm, s.measuredVentralMm, s.dorsalMm, s.ventralMm, s.midlineOffsetMm, s.scaleAbove,
+                        s.scaleBelow, s.toleranceMm, c.applied && s.applied ? "yes" : "no");
+  }
+  return text;
+}
+
 std::string curvesJson(const BodyModel& m) {
   json doc{{"body_length_mm", m.curves.bodyLengthMm}, {"curves", curveList(m.curves)}};
   putWarnings(doc, summariseWarnings(m.warnings), false);
@@ -334,6 +381,7 @@ std::string manifestText(const BodyModel& m, const std::vector<json>& entries, d
                          {"stations_v", m.surface.stations}};
   manifest["outputs"] = outputs;
   manifest["quality"] = qualityJson(m);
+  if (m.correction) manifest["correction"] = correctionJson(m);
   putWarnings(manifest, summariseWarnings(m.warnings), true);
   manifest["timings_ms"] = timings;
   return manifest.dump(2) + "\n";

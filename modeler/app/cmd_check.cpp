@@ -52,6 +52,32 @@ void printDeviation(const BodySurface& body) {
                body.raw.worst[i].distanceMm);
 }
 
+// The correction against the lateral photo: registration, uncertainty and the per-station table.
+void printCorrection(const BodyModel& m) {
+  if (!m.correction) return;
+  const PhotoCorrection& c = *m.correction;
+  fmt::print("\ncorrection against {}: registration scale {:.5f} (photo mm per model mm), outline RMS {:.3f} mm "
+             "(mirrored {:.3f} mm); photo {:.2f} mm long\n",
+             c.photo, c.registrationScale, c.registrationRmsMm, c.mirroredRmsMm, c.photoLengthMm);
+  fmt::print("uncertainty: photo {:.3f} mm (grid {:.3f} mm, silhouette {:.3f} mm), with the curves {:.3f} mm at the head, "
+             "tilt {:.5f} rad; {}\n",
+             c.correction.photoToleranceMm, c.calibrationRmsMm, c.silhouetteAccuracyMm, c.correction.toleranceMm,
+             c.correction.tiltUncertainty,
+             !c.applied ? "not applied (photos.correct = false)"
+                        : c.correction.any() ? fmt::format("applied, up to {:.3f} mm", c.correction.maxMoveMm)
+                                             : std::string("none applied (every difference within its tolerance)"));
+  fmt::print("{:<16} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>7} {:>7}\n", "section", "x", "dorsal", "ventral", "dorsal",
+             "ventral", "midline", "scale", "scale", "tol", "applied");
+  fmt::print("{:<16} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>7} {:>7}\n", "", "mm", "meas. mm", "meas. mm", "mm", "mm",
+             "mm", "above", "below", "mm", "");
+  for (std::size_t i = 0; i < c.table.size(); ++i) {
+    const CorrectionStation& s = c.table[i];
+    fmt::print("{:<16} {:>8.2f} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>8.4f} {:>8.4f} {:>7.3f} {:>7}\n",
+               m.curves.sections[i].name, s.xMm, s.measuredDorsalMm, s.measuredVentralMm, s.dorsalMm, s.ventralMm,
+               s.midlineOffsetMm, s.scaleAbove, s.scaleBelow, s.toleranceMm, c.applied && s.applied ? "yes" : "no");
+  }
+}
+
 struct CheckArguments {
   InputArguments input;
   bool strict = false;
@@ -63,6 +89,7 @@ void runCheck(const CheckArguments& args) {
   options.strict = args.strict;
   const BodyModel m = build(resolveRecipe(args.input), options);
   printCurves(m);
+  printCorrection(m);
   printDeviation(m.surface);
   if (!m.warnings.empty()) {
     fmt::print("\n{} warning(s):\n", m.warnings.size());

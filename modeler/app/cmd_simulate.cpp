@@ -24,7 +24,6 @@ namespace bodymodel::app {
 namespace {
 
 struct SimulateArgs {
-  std::string species = "albifrons";
   std::string output;
   SimulateOptions options;
   bool unlabelled = false;
@@ -44,14 +43,20 @@ std::optional<std::vector<std::string>> earlierSimulation(const std::filesystem:
   return std::vector<std::string>{"session.txt", "recipe.toml", "truth.json", files.mesh, PhotoTruth{}.file};
 }
 
+std::string speciesName(const std::string& species) {
+  if (species == "eel") return "eel";
+  if (species == "stout") return "stout fish";
+  return "Apteronotus albifrons";
+}
+
 std::string recipeToml(const SimulateOptions& o, bool withPhoto) {
   // Tolerance: the simulated digitizer accuracy (kept above the file's rounding when noise is 0).
   const double tolerance = std::max(o.noiseMm, 0.01);
   std::string text = fmt::format(
-      "specimen = \"Apteronotus albifrons (simulated cast, seed {})\"\n"
+      "specimen = \"{} (simulated cast, seed {})\"\n"
       "\n[input]\nfiles = [\"session.txt\"]\nunits = \"{}\"             # mm | cm | in\n"
       "up = \"auto\"              # or a digitizer-frame axis like \"+z\"\n",
-      o.seed, o.units);
+      speciesName(o.species), o.seed, o.units);
   if (withPhoto) text += "\n[photos]\nlateral = \"photo-lateral.png\"\ngrid_mm = 10.0\n";
   text += fmt::format("\n[tolerances]\ndigitizer_mm = {}\n", tolerance);
   text += "\n[outputs]\nlow = \"15x6\"\nhigh = \"70x22\"\n";
@@ -59,8 +64,6 @@ std::string recipeToml(const SimulateOptions& o, bool withPhoto) {
 }
 
 void runSimulate(const SimulateArgs& args) {
-  if (args.species != "albifrons")
-    throwInputError({}, "unknown species '" + args.species + "': expected albifrons");
   if (args.output.empty()) throwInputError({}, "simulate needs an output folder: -o DIR");
   SimulateOptions options = args.options;
   options.labelled = !args.unlabelled;
@@ -80,13 +83,14 @@ void runSimulate(const SimulateArgs& args) {
   const ParametricBody body(cast.body);
   const TruthFiles files;
   MeshWriteOptions meshOptions;
-  meshOptions.specimen = "Apteronotus albifrons truth body (bodymodel simulate)";
+  meshOptions.specimen = speciesName(options.species) + " truth body (bodymodel simulate)";
   writeObj(body.mesh(files.meshLongitudinal, files.meshAround), dir / files.mesh, meshOptions);
 
   std::optional<PhotoTruth> photoTruth;
   if (!args.noPhoto) {
     PhotoRenderOptions photoOptions;
     photoOptions.seed = options.seed;
+    fitGridToBody(photoOptions, cast.body);
     const LateralPhoto photo = renderLateralPhoto(body, photoOptions);
     PhotoTruth t;
     t.width = photo.width;
@@ -113,7 +117,7 @@ void runSimulate(const SimulateArgs& args) {
 void addSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   auto* sub = app.add_subcommand("simulate", "write a simulated cast session with its ground truth, reference photo and recipe");
-  sub->add_option("--species", args->species, "species of the truth body (albifrons)");
+  sub->add_option("--species", args->options.species, "species of the truth body: albifrons, eel or stout (default albifrons)");
   sub->add_option("--seed", args->options.seed, "random seed, a whole number >= 0 (default 1)")
       ->check(CLI::Validator(
           [](std::string& text) {
@@ -125,6 +129,7 @@ void addSimulateCommand(CLI::App& app) {
   sub->add_option("--noise-mm", args->options.noiseMm, "3-D RMS digitizer noise in mm (default 0.2)");
   sub->add_option("--units", args->options.units, "file units: mm or in (default mm)");
   sub->add_option("--bend-mm", args->options.bendMm, "dorso-ventral trunk bend of the cast: tail tip moves this far (default 0)");
+  sub->add_option("--lateral-bend-mm", args->options.lateralBendMm, "lateral trunk bend of the cast: tail tip moves this far to the fish's right (default 0)");
   sub->add_option("--distension", args->options.distension, "abdominal distension, fraction of body height (default 0)");
   sub->add_flag("--unlabelled", args->unlabelled, "no label lines: curves separated by blank lines only");
   sub->add_flag("--shuffle", args->options.shuffleCurves, "write the curves in a random (seeded) order");

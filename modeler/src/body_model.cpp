@@ -15,7 +15,7 @@ namespace bodymodel {
 namespace {
 
 // The order stages are listed in, whatever order concurrent ones finish in.
-constexpr std::string_view kStageOrder[] = {"read",          "curves",        "sweep",      "point deviation", "solid",
+constexpr std::string_view kStageOrder[] = {"read",          "curves",        "correction",    "sweep",      "point deviation", "solid",
                                             "low mesh",      "high mesh",     "print mesh", "validate low",
                                             "validate high", "validate print"};
 
@@ -180,6 +180,16 @@ BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const B
     curveOptions.unitsSource = set->second;  // a recipe line; from the command line the session is named
   m.curves = clock.run("curves", [&] { return buildCurveSet(m.session, curveOptions); });
   m.warnings = m.curves.warnings;
+  if (options.correctCurves) {
+    m.correction = clock.run("correction", [&] { return options.correctCurves(m.curves, m.warnings); });
+    m.correction->applied = recipe.photos.correct;
+    if (recipe.photos.correct) applyCorrection(m.curves, m.correction->correction);
+  } else if (recipe.photos.lateral) {
+    m.warnings.push_back({{}, "the lateral photo is not used: the curves are swept as digitized (bodymodel::build runs the "
+                              "correction against it; buildBodyModel alone does not read photos)"});
+  }
+  if (recipe.photos.dorsal)
+    m.warnings.push_back({{}, "the dorsal photo is not used yet: the lateral bend and the width are not corrected"});
   if (options.stopAfter != BuildStage::Curves) {
     SweepOptions sweepOptions = recipe.sweep;
     sweepOptions.threads = threads;
@@ -192,8 +202,6 @@ BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const B
     if (options.stopAfter == BuildStage::All)
       buildMeshesAndSolid(m, clock, threads, options.requireValidPrintMesh, options.strict);
   }
-  if (recipe.photos.lateral || recipe.photos.dorsal)
-    m.warnings.push_back({{}, "reference photos are not used yet: the correction stage is not built; the curves are swept as digitized"});
   std::stable_sort(m.timings.begin(), m.timings.end(),
                    [](const StageTiming& a, const StageTiming& b) { return stageRank(a.stage) < stageRank(b.stage); });
   return m;

@@ -148,8 +148,9 @@ RailPair::RailPair(const CurveSet& set)
   // the surface and its meshes span exactly the body length. (A curve set made without a frame
   // has no length: its poles are the midpoints of the faired ends.)
   const bool framed = set.bodyLengthMm > 0.0;
-  const Point3 snout = framed ? Point3::Zero() : Point3(0.5 * (rawDorsal(0.0) + rawVentral(0.0)));
-  const Point3 tail = framed ? Point3(set.bodyLengthMm, 0.0, 0.0) : Point3(0.5 * (rawDorsal(1.0) + rawVentral(1.0)));
+  const Point3 snout = framed ? Point3(set.snoutTipShift) : Point3(0.5 * (rawDorsal(0.0) + rawVentral(0.0)));
+  const Point3 tail = framed ? Point3(Point3(set.bodyLengthMm, 0.0, 0.0) + set.tailTipShift)
+                             : Point3(0.5 * (rawDorsal(1.0) + rawVentral(1.0)));
   dorsalEnds_ = {rawDorsal(0.0) - snout, rawDorsal(1.0) - tail};
   ventralEnds_ = {rawVentral(0.0) - snout, rawVentral(1.0) - tail};
   closeLength_ = std::min(0.45, kPoleBlendMm / meanLength());

@@ -3,9 +3,14 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 
 #include "bodymodel/importers/digitizer.hpp"
 #include "bodymodel/importers/recipe_reader.hpp"
+#include "bodymodel/photo/grid_calibration.hpp"
+#include "bodymodel/photo/read_photo.hpp"
+#include "bodymodel/photo/registration.hpp"
+#include "bodymodel/photo/silhouette.hpp"
 
 namespace bodymodel {
 
@@ -45,6 +50,49 @@ void requireNamedFilesExist(const Recipe& recipe) {
   if (recipe.photos.dorsal) check(*recipe.photos.dorsal, "photos.dorsal");
 }
 
+// The silhouette's accuracy, stated in pixels of the photo: the segmentation's target (its
+// measured mean boundary error on rendered photos is 0.1 px; docs/photo.md).
+constexpr double kSilhouetteAccuracyPx = 1.0;
+constexpr double kLengthWarningFraction = 0.02;  // specimen and photo lengths differing by more: a warning
+
+// Calibration, silhouette, registration and the correction's measurement against the lateral photo.
+PhotoCorrection correctAgainstLateralPhoto(const std::filesystem::path& file, const Recipe& recipe, const CurveSet& curves,
+                                           Warnings& warnings) {
+  const std::string name = file.string();
+  const photo::Image image = photo::readPhoto(file);
+  photo::GridCalibrationOptions calibrationOptions;
+  calibrationOptions.gridMm = recipe.photos.gridMm;
+  const photo::GridCalibration calibration = photo::calibrateGrid(image, calibrationOptions);
+  const photo::Silhouette silhouette = photo::findSilhouette(image, calibration);
+  const double L = curves.bodyLengthMm;
+  CorrectionOptions options;
+  photo::RegistrationOptions registrationOptions;
+  registrationOptions.anchorStartFraction = options.anchorStartFraction;
+  registrationOptions.anchorEndFraction = options.anchorEndFraction;
+  const photo::Registration registration =
+      photo::registerLateralPhoto(lateralOutline(curves), L, silhouette.outlineMm, name, registrationOptions);
+  photo::checkGridSpacing(name, recipe.photos.gridMm, registration.photoLengthMm, L);
+  if (std::abs(registration.scale - 1.0) > kLengthWarningFraction)
+    warnings.push_back({{name, 0, 0}, fmt::format("the fish is {:.2f} mm long on the photo and the specimen {:.2f} mm: they differ "
+                                                  "by {:.1f} %, more than {:.0f} % (shrinkage of the cast, the wrong grid spacing, or "
+                                                  "parallax); the photo is scaled to the specimen",
+                                                  registration.photoLengthMm, L, 100.0 * (registration.scale - 1.0),
+                                                  100.0 * kLengthWarningFraction)});
+  PhotoCorrection c;
+  c.photo = name;
+  c.registrationScale = registration.scale;
+  c.registrationRmsMm = registration.rmsMm;
+  c.mirroredRmsMm = registration.mirroredRmsMm;
+  c.photoLengthMm = registration.photoLengthMm;
+  c.calibrationRmsMm = calibration.rmsMm;
+  c.silhouetteAccuracyMm = kSilhouetteAccuracyPx / calibration.pxPerMm;
+  options.photoToleranceMm = std::hypot(c.calibrationRmsMm, c.silhouetteAccuracyMm) / registration.scale;  // in model mm
+  options.curveToleranceMm = recipe.curves.digitizerToleranceMm;
+  c.correction = computeCorrection(curves, registration.outlineBody, options);
+  for (const FairedCurve& s : curves.sections) c.table.push_back(c.correction.at(s.stationMm));
+  return c;
+}
+
 }  // namespace
 
 BodyModel build(const Recipe& recipe, const BuildOptions& options, ProgressSink* progress) {
@@ -55,7 +103,12 @@ BodyModel build(const Recipe& recipe, const BuildOptions& options, ProgressSink*
   DigitizedSession session = readSession(recipe.input);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (progress) progress->stageFinished("read", ms);
-  BodyModel model = buildBodyModel(std::move(session), recipe, options, progress);
+  BuildOptions withPhoto = options;
+  if (recipe.photos.lateral && !withPhoto.correctCurves)
+    withPhoto.correctCurves = [&recipe](const CurveSet& curves, Warnings& warnings) {
+      return correctAgainstLateralPhoto(*recipe.photos.lateral, recipe, curves, warnings);
+    };
+  BodyModel model = buildBodyModel(std::move(session), recipe, withPhoto, progress);
   model.timings.insert(model.timings.begin(), {"read", ms});
   return model;
 }

@@ -56,6 +56,12 @@ Eigen::Vector2d applyHomography(const Eigen::Matrix3d& h, const Eigen::Vector2d&
   return q.head<2>() / q.z();
 }
 
+void fitGridToBody(PhotoRenderOptions& o, const BodyParameters& body) {
+  const auto steps = [&](double mm) { return std::ceil(mm / o.gridMm - 1e-9) * o.gridMm; };
+  o.gridWidthMm = std::max(o.gridWidthMm, steps(body.lengthMm + 30.0));
+  o.gridHeightMm = std::max(o.gridHeightMm, steps(body.maxHeightMm + 30.0));
+}
+
 Eigen::Vector2d LateralPhoto::bodyToImage(const Eigen::Vector2d& body) const {
   return lens.distort(applyHomography(bodyToPixel, body));
 }

@@ -7,6 +7,7 @@
 #include "bodymodel/error.hpp"
 #include "bodymodel/simulate/random.hpp"
 #include "bodymodel/simulate/simulate_cast.hpp"
+#include "bodymodel/simulate/truth_bodies.hpp"
 
 namespace bodymodel {
 namespace {
@@ -99,13 +100,25 @@ void validate(const SimulateOptions& o) {
   if (!(o.noiseMm >= 0.0 && o.noiseMm <= 5.0)) bad("noise must be between 0 and 5 mm");
   if (o.units != "mm" && o.units != "in") bad("units '" + o.units + "' are not supported: expected mm or in");
   if (!(std::abs(o.bendMm) <= 50.0)) bad("bend must be between -50 and 50 mm");
+  if (!(std::abs(o.lateralBendMm) <= 50.0)) bad("lateral bend must be between -50 and 50 mm");
+  speciesParameters(o.species);
   if (!(o.distension >= 0.0 && o.distension <= 0.3)) bad("distension must be between 0 and 0.3 (a fraction of body height)");
 }
 
-Point3 distortCast(const ParametricBody& body, const Point3& p, double bendMm, double distension) {
+BodyParameters speciesParameters(const std::string& species) {
+  if (species == "albifrons") return albifronsParameters();
+  if (species == "eel") return eelParameters();
+  if (species == "stout") return stoutParameters();
+  throwInputError({}, "unknown species '" + species + "': expected albifrons, eel or stout");
+}
+
+Point3 distortCast(const ParametricBody& body, const Point3& p, double bendMm, double distension, double lateralBendMm) {
   Point3 q = p;
+  const double L = body.length();
+  // Written as L·25/190 (not L·(25/190)) so that the 190 mm albifrons gets exactly 25, 60 and 50.
+  const double bumpStart = L * 25.0 / 190.0, bumpEnd = L * 60.0 / 190.0;
   if (distension != 0.0) {
-    const double s = (q.x() - 25.0) / 35.0;  // C2 bump on x ∈ [25, 60]
+    const double s = (q.x() - bumpStart) / (bumpEnd - bumpStart);  // C2 bump
     if (s > 0.0 && s < 1.0) {
       const double bump = std::pow(4.0 * s * (1.0 - s), 3.0);
       const double h = body.height(q.x());
@@ -113,13 +126,19 @@ Point3 distortCast(const ParametricBody& body, const Point3& p, double bendMm, d
       q.z() -= distension * h * bump * (1.0 - w) * (1.0 - w);
     }
   }
-  const double x0 = 50.0, span = body.length() - x0;
+  const double x0 = L * 50.0 / 190.0, span = L - x0;
   if (bendMm != 0.0 && q.x() > x0) {
     const double s = (q.x() - x0) / span;
     const double axisZ = bendMm * s * s * s;
     const double slope = 3.0 * bendMm * s * s / span;
     const double phi = std::atan(slope);
     q = Point3(q.x() - q.z() * std::sin(phi), q.y(), axisZ + q.z() * std::cos(phi));
+  }
+  if (lateralBendMm != 0.0 && p.x() > x0) {  // stations keep their place along the body (p.x)
+    const double s = (p.x() - x0) / span;
+    const double axisY = lateralBendMm * s * s * s;
+    const double phi = std::atan(3.0 * lateralBendMm * s * s / span);
+    q = Point3(q.x() - q.y() * std::sin(phi), axisY + q.y() * std::cos(phi), q.z());
   }
   return q;
 }
@@ -132,7 +151,7 @@ SimulatedCast simulateCast(const SimulateOptions& options) {
   validate(options);
   SimulatedCast result;
   result.options = options;
-  result.body = albifronsParameters();
+  result.body = speciesParameters(options.species);
   result.mmPerFileUnit = options.units == "in" ? 25.4 : 1.0;
   const ParametricBody body(result.body);
   const double L = body.length();
@@ -219,7 +238,7 @@ SimulatedCast simulateCast(const SimulateOptions& options) {
     curve.name = names[i];
     curve.role = truth.role;
     for (const Point3& p : truth.body) {
-      truth.cast.push_back(distortCast(body, p, options.bendMm, options.distension));
+      truth.cast.push_back(distortCast(body, p, options.bendMm, options.distension, options.lateralBendMm));
       Point3 q = result.bodyToDigitizer * truth.cast.back();
       const double ex = noise.normal(), ey = noise.normal(), ez = noise.normal();
       q += sigma * Point3(ex, ey, ez);

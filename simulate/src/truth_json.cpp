@@ -57,6 +57,8 @@ std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& fil
   j["options"] = {{"section_count", o.sectionCount}, {"noise_mm", o.noiseMm},      {"units", o.units},
                   {"labelled", o.labelled},         {"shuffle_curves", o.shuffleCurves},
                   {"random_directions", o.randomDirections}, {"bend_mm", o.bendMm}, {"distension", o.distension}};
+  if (o.species != "albifrons") j["options"]["species"] = o.species;  // (absent: albifrons, as before species were added)
+  if (o.lateralBendMm != 0.0) j["options"]["lateral_bend_mm"] = o.lateralBendMm;
   j["noise"] = {{"rms_3d_mm", o.noiseMm},
                 {"per_axis_sigma_mm", o.noiseMm / std::sqrt(3.0)},
                 {"definition", "noise_mm is the 3-D RMS of the position error: independent Gaussian noise on each "
@@ -67,6 +69,13 @@ std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& fil
       {"distension", o.distension},
       {"distension_model", "z -= distension*h(x)*(4s(1-s))^3*(1-w)^2, s = (x-25)/35 in [0,1], w the height fraction"},
       {"note", "truth.obj and the photo show the undistorted body; only the traced cast is distorted"}};
+  if (o.species != "albifrons")
+    j["distortions"]["scaled_to_length"] = "x 25, 35 and 50 mm above are of the 190 mm albifrons: for a body of length L they are "
+                                           "L*25/190, L*35/190 and L*50/190";
+  if (o.lateralBendMm != 0.0) {
+    j["distortions"]["lateral_bend_mm"] = o.lateralBendMm;
+    j["distortions"]["lateral_bend_model"] = "as bend_mm in y: the axis follows y = lateral_bend_mm*((x-x0)/(L-x0))^3 past x0 = L*50/190";
+  }
   ordered_json pose;
   pose["body_to_digitizer"] = rows(cast.bodyToDigitizer.matrix());
   pose["note"] = "4x4 row-major, body mm -> digitizer mm; file coordinates = digitizer mm / mm_per_file_unit";

@@ -18,7 +18,8 @@ ProgramRun program(const std::string& arguments, const std::string& redirect = "
   return bodymodel::test::runProgram(arguments, redirect);
 }
 
-const std::string kRecipe = std::string(BODYMODEL_SOURCE_DIR) + "/samples/albifrons/recipe.toml";
+const std::string kSampleDir = std::string(BODYMODEL_SOURCE_DIR) + "/samples/albifrons";
+const std::string kRecipe = kSampleDir + "/recipe.toml";
 
 }  // namespace
 
@@ -56,12 +57,14 @@ TEST(CommandLine, ANegativeSeedIsAUsageError) {
 
 TEST(CommandLine, QuietPrintsNoSummaryButKeepsTheWarningsOnStderr) {
   const fs::path out = bodymodel::test::scratchPath("cli", "quiet");
-  const ProgramRun stdoutOnly = program("build " + kRecipe + " -o " + out.string() + " --quiet", "2>/dev/null");
+  // A dorsal photo is not used yet: a warning (the photo is named, not read).
+  const std::string build = "build " + kRecipe + " --photo-dorsal " + kSampleDir + "/photo-lateral.png -o " + out.string() + " --quiet";
+  const ProgramRun stdoutOnly = program(build, "2>/dev/null");
   EXPECT_EQ(stdoutOnly.status, 0);
   EXPECT_EQ(stdoutOnly.out, "");
-  const ProgramRun stderrOnly = program("build " + kRecipe + " -o " + out.string() + " --quiet", "2>&1 1>/dev/null");
+  const ProgramRun stderrOnly = program(build, "2>&1 1>/dev/null");
   EXPECT_EQ(stderrOnly.status, 0);
-  EXPECT_NE(stderrOnly.out.find("warning: reference photos are not used yet"), std::string::npos) << stderrOnly.out;
+  EXPECT_NE(stderrOnly.out.find("warning: the dorsal photo is not used yet"), std::string::npos) << stderrOnly.out;
   fs::remove_all(out);
 }
 

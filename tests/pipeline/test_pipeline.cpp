@@ -75,9 +75,16 @@ TEST(Pipeline, EveryStageIsTimedAndTheRecipeKept) {
   EXPECT_EQ(m.recipe.low.stations, 15);
   EXPECT_EQ(m.recipe.input.files.size(), 1u);
   EXPECT_FALSE(m.session.curves.empty());
-  // The sample names a photo, which the pipeline cannot use yet: it says so.
-  ASSERT_FALSE(m.warnings.empty());
-  EXPECT_NE(m.warnings.back().message.find("reference photos are not used yet"), std::string::npos);
+  // The sample names a lateral photo: the correction ran; the sample is an undistorted cast,
+  // so it measures differences within the comparison's tolerance and applies none.
+  EXPECT_GT(m.timing("correction"), 0.0);
+  ASSERT_TRUE(m.correction);
+  EXPECT_EQ(m.correction->table.size(), m.curves.sections.size());
+  EXPECT_FALSE(m.correction->correction.any());
+  EXPECT_NEAR(m.correction->registrationScale, 1.0, 0.002);
+  EXPECT_LT(m.correction->registrationRmsMm, 0.1);
+  EXPECT_GT(m.correction->mirroredRmsMm, 5 * m.correction->registrationRmsMm);
+  for (const auto& w : m.warnings) EXPECT_EQ(w.message.find("photo"), std::string::npos) << w.str();
 }
 
 TEST(Pipeline, StopsAfterTheSweepWithTheFitAndNoMeshes) {
@@ -90,7 +97,7 @@ TEST(Pipeline, StopsAfterTheSweepWithTheFitAndNoMeshes) {
   EXPECT_DOUBLE_EQ(m.surface.raw.rmsMm, sample().surface.raw.rmsMm);
   EXPECT_TRUE(m.low.mesh.faces.empty());
   EXPECT_TRUE(m.solid.solid.IsNull());
-  EXPECT_EQ(progress.started, (std::set<std::string>{"read", "curves", "sweep"}));
+  EXPECT_EQ(progress.started, (std::set<std::string>{"read", "curves", "correction", "sweep"}));
   EXPECT_EQ(progress.finished, progress.started);
 }
 
@@ -103,7 +110,7 @@ TEST(Pipeline, OneThreadGivesTheSameModelAsMany) {
   EXPECT_EQ(m.print.mesh.mesh.faces, sample().print.mesh.mesh.faces);
   EXPECT_EQ(m.high.mesh.vertices, sample().high.mesh.vertices);
   EXPECT_DOUBLE_EQ(m.solid.volumeMm3, sample().solid.volumeMm3);
-  EXPECT_EQ(progress.finished.size(), 11u);  // read, curves, sweep, point deviation, solid, 3 meshes, 3 validations
+  EXPECT_EQ(progress.finished.size(), 12u);  // read, curves, correction, sweep, point deviation, solid, 3 meshes, 3 validations
   EXPECT_DOUBLE_EQ(m.surface.raw.rmsMm, sample().surface.raw.rmsMm);
 }
 

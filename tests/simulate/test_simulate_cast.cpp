@@ -10,6 +10,7 @@
 
 #include "bodymodel/error.hpp"
 #include "bodymodel/simulate/simulate_cast.hpp"
+#include "bodymodel/simulate/truth_bodies.hpp"
 
 using namespace bodymodel;
 
@@ -302,4 +303,55 @@ TEST(SimulateCast, RejectsImpossibleOptionsWithAnInputError) {
   o = {};
   o.distension = std::nan("");
   EXPECT_EQ(kindOf(o), ErrorKind::Input);
+}
+
+TEST(SimulateCast, OtherSpeciesGetTheirBodyAndDistortionsScaledToTheirLength) {
+  SimulateOptions o = noiseless();
+  o.species = "stout";
+  o.bendMm = -6.0;
+  o.distension = 0.1;
+  const SimulatedCast cast = simulateCast(o);
+  EXPECT_DOUBLE_EQ(cast.body.lengthMm, stoutParameters().lengthMm);
+  const ParametricBody body(cast.body);
+  const double L = body.length();
+  const SimulatedCurveTruth* ventral = find(cast, CurveRole::VentralRail);
+  const SimulatedCurveTruth* dorsal = find(cast, CurveRole::DorsalRail);
+  ASSERT_NE(ventral, nullptr);
+  ASSERT_NE(dorsal, nullptr);
+  double deepest = 0.0;
+  for (std::size_t i = 0; i < ventral->body.size(); ++i) {
+    const double x = ventral->body[i].x();
+    const double moved = (ventral->cast[i] - ventral->body[i]).norm();
+    if (x < L * 25.0 / 190.0) {
+      EXPECT_EQ(moved, 0.0) << x;  // ahead of the belly: untouched
+    } else if (x < L * 50.0 / 190.0) {
+      deepest = std::max(deepest, (ventral->body[i].z() - ventral->cast[i].z()) / body.height(x));
+    }
+  }
+  EXPECT_GT(deepest, 0.085);  // the bump peaks at x = 42.5/190 L with 0.1 of the height (less the weight at the rail: none)
+  const std::size_t tip = dorsal->reversed ? 0 : dorsal->body.size() - 1;
+  EXPECT_LT((dorsal->cast[tip] - dorsal->body[tip] - Point3(0, 0, -6.0)).norm(), 1e-9);
+  o.species = "carp";
+  EXPECT_THROW(simulateCast(o), Error);
+}
+
+TEST(SimulateCast, LateralBendMovesTheTailTipSidewaysAndLeavesTheLateralOutline) {
+  SimulateOptions o = noiseless();
+  o.lateralBendMm = 5.0;
+  const SimulatedCast cast = simulateCast(o);
+  const double x0 = cast.body.lengthMm * 50.0 / 190.0;
+  for (CurveRole role : {CurveRole::DorsalRail, CurveRole::VentralRail}) {
+    const SimulatedCurveTruth* rail = find(cast, role);
+    ASSERT_NE(rail, nullptr);
+    const std::size_t tip = rail->reversed ? 0 : rail->body.size() - 1;
+    EXPECT_LT((rail->cast[tip] - rail->body[tip] - Point3(0, 5.0, 0)).norm(), 1e-9);
+    for (std::size_t i = 0; i < rail->body.size(); ++i) {
+      EXPECT_DOUBLE_EQ(rail->cast[i].z(), rail->body[i].z());  // the rails lie at y = 0: only y changes
+      if (rail->body[i].x() <= x0) {
+        EXPECT_LT((rail->cast[i] - rail->body[i]).norm(), 1e-12);
+      }
+    }
+  }
+  o.lateralBendMm = 60.0;
+  EXPECT_THROW(simulateCast(o), Error);
 }

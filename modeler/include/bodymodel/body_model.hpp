@@ -2,6 +2,7 @@
 // The pipeline from a digitized session to a body model, as one library call:
 //
 //   curves      clean, classify, find the body frame, fair, place sections on the rails
+//   correction  against the lateral reference photo (BuildOptions::correctCurves), on the curves
 //   sweep       the two-rail sweep into one B-spline surface, and its fit to every point
 //   solid       the closed B-rep solid (STEP/IGES, volume)          ┐
 //   grid meshes the low and high tracking meshes, validated          ├ run concurrently
@@ -23,6 +24,7 @@
 #include "bodymodel/mesh.hpp"
 #include "bodymodel/mesh_validation.hpp"
 #include "bodymodel/parallel.hpp"
+#include "bodymodel/photo_correction.hpp"
 #include "bodymodel/print_mesh.hpp"
 #include "bodymodel/recipe.hpp"
 #include "bodymodel/sweep.hpp"
@@ -43,6 +45,11 @@ struct BuildOptions {
                                         // self-intersections is an error (it would not print)
   bool strict = false;                  // a tolerance not met (surface to the curves, print mesh
                                         // chord) is an error; otherwise a warning with its figures
+  // The correction against the lateral photo, run between the curves and the sweep (stage
+  // "correction"): measures the faired curves against the photo and may add warnings. The
+  // modeler reads no photo; bodymodel::build (pipeline.hpp) sets this when the recipe names a
+  // lateral photo. Its result is applied to the curves unless recipe.photos.correct is false.
+  std::function<PhotoCorrection(const CurveSet&, Warnings&)> correctCurves;
 };
 
 // Told about each stage as it starts and ends (for progress on a terminal). Calls may come
@@ -74,7 +81,8 @@ struct PrintMeshResult {
 struct BodyModel {
   Recipe recipe;                 // as validated; its options made the model
   DigitizedSession session;      // the points as read, in mm, digitizer frame
-  CurveSet curves;               // faired rails and sections, body frame
+  CurveSet curves;               // faired rails and sections, body frame (corrected against the photo)
+  std::optional<PhotoCorrection> correction;  // the correction against the lateral photo, when there was one
   BodySurface surface;           // the NURBS surface and its fit to the curves and points
   BodySolid solid;               // stopAfter == All only
   GridMeshResult low, high;      // stopAfter == All only

@@ -84,6 +84,9 @@ struct CurveSet {
   std::vector<FairedCurve> sections;  // snout -> tail
   Eigen::Isometry3d digitizerToBody = Eigen::Isometry3d::Identity();  // mm -> mm
   double bodyLengthMm = 0.0;          // snout tip to tail tip
+  // Where the sweep's poles sit, from the frame's tips (0, 0, 0) and (bodyLengthMm, 0, 0): zero
+  // unless a correction against a photo moved the tips (photo_correction.hpp).
+  Point3 snoutTipShift = Point3::Zero(), tailTipShift = Point3::Zero();
   Warnings warnings;
 };
 

@@ -30,6 +30,8 @@ struct PhotoOptions {
   std::optional<std::filesystem::path> lateral;  // fresh animal on its side over the grid
   std::optional<std::filesystem::path> dorsal;   // fresh animal seen from above
   double gridMm = 10.0;                          // spacing of the photo's grid lines, mm
+  bool correct = true;                           // correct the curves against the lateral photo; false:
+                                                 // measure and report the correction, apply none
 };
 
 // The poseable tracking model written as tracking.json (bodymodel::tracking).

@@ -52,5 +52,8 @@ std::optional<std::vector<std::string>> earlierBuildOutput(const std::filesystem
 
 // The text of curves.json: body length, every curve's figures, the warnings.
 std::string curvesJson(const BodyModel& model);
+// corrections.csv: the correction against the lateral photo at each section's station, mm
+// (empty without one).
+std::string correctionsCsv(const BodyModel& model);
 
 }  // namespace bodymodel

@@ -81,6 +81,10 @@ struct LateralPhoto {
 // of range.
 LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOptions& options = {});
 
+// A grid large enough for the body: at least 15 mm of paper grid beyond its length and height
+// each side, in whole grid steps (the defaults, 220 × 60 mm, for the 190 mm albifrons).
+void fitGridToBody(PhotoRenderOptions& options, const BodyParameters& body);
+
 // PNG (8 or 16 bit, grey or RGB); throws an Io error naming the path when it cannot be written.
 void writePng(const LateralPhoto& photo, const std::filesystem::path& path);
 // JPEG (8 bit only: a 16-bit photo is an Input error) at quality 1..100.

@@ -40,9 +40,14 @@ struct SimulateOptions {
   bool labelled = true;         // file has "dorsal rail", "ventral rail", "section K" label lines
   bool shuffleCurves = false;   // false: rails, then sections snout → tail; true: seeded random order
   bool randomDirections = true; // rails and section loops traced in seeded directions
+  std::string species = "albifrons";  // the truth body: albifrons, eel or stout (truth_bodies.hpp)
   double bendMm = 0.0;          // smooth dorso-ventral trunk bend of the cast: tail tip moves by this (+ = dorsal)
-  double distension = 0.0;      // abdominal distension: belly drops by this fraction of h around x 25–60 mm
+  double lateralBendMm = 0.0;   // smooth lateral trunk bend of the cast: tail tip moves by this (+ = the fish's right)
+  double distension = 0.0;      // abdominal distension: belly drops by this fraction of h over x 0.13–0.32 L
 };
+
+// The body of a species name (albifrons, eel, stout); an Input error names the valid ones.
+BodyParameters speciesParameters(const std::string& species);
 
 // Throws an Input error when an option is out of range (names the option and the valid range).
 void validate(const SimulateOptions& options);
@@ -69,11 +74,13 @@ struct SimulatedCast {
 
 SimulatedCast simulateCast(const SimulateOptions& options = {});
 
-// The cast distortions as a map of body-frame points (identity when both are 0): the
-// distension pushes the ventral half down (weight (1 − w)², bump C2 on x ∈ [25, 60]); the bend
+// The cast distortions as a map of body-frame points (identity when all are 0), defined
+// relative to the body length L (for the 190 mm albifrons: x 25, 60 and 50 mm): the distension
+// pushes the ventral half down (weight (1 − w)², bump C2 on x ∈ [25/190 L, 60/190 L]); the bend
 // rotates each station about the body axis point at height 0 so the axis follows
-// z = bendMm·((x − 50)/(L − 50))³ past x = 50 (the tail tip moves by exactly bendMm).
-Point3 distortCast(const ParametricBody& body, const Point3& p, double bendMm, double distension);
+// z = bendMm·((x − x0)/(L − x0))³ past x0 = 50/190 L (the tail tip moves by exactly bendMm);
+// the lateral bend does the same in y (about the axis point at y = 0).
+Point3 distortCast(const ParametricBody& body, const Point3& p, double bendMm, double distension, double lateralBendMm = 0.0);
 
 // A body-frame point back from digitizer coordinates in file units.
 Point3 digitizerToBody(const SimulatedCast& cast, const Point3& digitizerPoint);

@@ -1,0 +1,301 @@
+#include "bodymodel/photo_correction.hpp"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <Geom_BSplineCurve.hxx>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bodymodel/error.hpp"
+
+namespace bodymodel {
+namespace {
+
+// Samples of a faired rail in x–z, snout → tail.
+std::vector<Eigen::Vector2d> railXz(const Geom_BSplineCurve& curve, int samples) {
+  std::vector<Eigen::Vector2d> out;
+  const double t0 = curve.FirstParameter(), t1 = curve.LastParameter();
+  for (int i = 0; i <= samples; ++i) {
+    const gp_Pnt p = curve.Value(t0 + (t1 - t0) * i / samples);
+    out.emplace_back(p.X(), p.Z());
+  }
+  if (out.front().x() > out.back().x()) std::reverse(out.begin(), out.end());
+  return out;
+}
+
+double smoothstep(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+// The penalized fit (I + λ DᵀD) f = y, D the second differences.
+std::vector<double> penalizedFit(const std::vector<double>& y, double lambda) {
+  const int n = static_cast<int>(y.size());
+  using Triplet = Eigen::Triplet<double>;
+  std::vector<Triplet> t;
+  for (int i = 0; i < n; ++i) t.emplace_back(i, i, 1.0);
+  for (int k = 0; k + 2 < n; ++k) {
+    const int idx[3] = {k, k + 1, k + 2};
+    const double c[3] = {1.0, -2.0, 1.0};
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) t.emplace_back(idx[a], idx[b], lambda * c[a] * c[b]);
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+  Eigen::VectorXd rhs(n);
+  for (int i = 0; i < n; ++i) rhs[i] = y[static_cast<std::size_t>(i)];
+  const Eigen::VectorXd f = solver.solve(rhs);
+  return {f.data(), f.data() + n};
+}
+
+double maxDeviation(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+CorrectionStation lerp(const CorrectionStation& a, const CorrectionStation& b, double t, double x) {
+  CorrectionStation c = a;
+  auto mix = [t](double p, double q) { return p + t * (q - p); };
+  c.xMm = x;
+  c.modelDorsalZ = mix(a.modelDorsalZ, b.modelDorsalZ);
+  c.modelVentralZ = mix(a.modelVentralZ, b.modelVentralZ);
+  c.measuredDorsalMm = mix(a.measuredDorsalMm, b.measuredDorsalMm);
+  c.measuredVentralMm = mix(a.measuredVentralMm, b.measuredVentralMm);
+  c.dorsalMm = mix(a.dorsalMm, b.dorsalMm);
+  c.ventralMm = mix(a.ventralMm, b.ventralMm);
+  c.midlineOffsetMm = mix(a.midlineOffsetMm, b.midlineOffsetMm);
+  c.scaleAbove = mix(a.scaleAbove, b.scaleAbove);
+  c.scaleBelow = mix(a.scaleBelow, b.scaleBelow);
+  c.toleranceMm = mix(a.toleranceMm, b.toleranceMm);
+  c.measured = a.measured && b.measured;
+  c.applied = a.applied || b.applied;
+  return c;
+}
+
+// The midline's move and the scales above and below it, from the edges' moves.
+void summarise(CorrectionStation& s) {
+  s.midlineOffsetMm = s.dorsalMm + 0.25 * (s.ventralMm - s.dorsalMm);
+  const double half = 0.5 * (s.modelDorsalZ - s.modelVentralZ);
+  if (half > 1e-9) {
+    s.scaleAbove = 1.0 + (s.dorsalMm - s.midlineOffsetMm) / half;
+    s.scaleBelow = 1.0 + (s.midlineOffsetMm - s.ventralMm) / half;
+  }
+  s.applied = s.dorsalMm != 0.0 || s.ventralMm != 0.0;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> lateralOutline(const CurveSet& curves, int samplesPerRail) {
+  if (curves.dorsalRail.curve.IsNull() || curves.ventralRail.curve.IsNull()) throwGeometryError("the rails are not faired");
+  std::vector<Eigen::Vector2d> outline = railXz(*curves.dorsalRail.curve, samplesPerRail);
+  const std::vector<Eigen::Vector2d> ventral = railXz(*curves.ventralRail.curve, samplesPerRail);
+  outline.insert(outline.end(), ventral.rbegin(), ventral.rend());
+  return outline;
+}
+
+LateralEdges edgesAt(const std::vector<Eigen::Vector2d>& outline, const std::vector<double>& stations) {
+  LateralEdges e;
+  const std::size_t n = outline.size();
+  for (double x : stations) {
+    double top = -std::numeric_limits<double>::infinity(), bottom = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d& a = outline[i];
+      const Eigen::Vector2d& b = outline[(i + 1) % n];
+      if ((a.x() - x) * (b.x() - x) > 0.0 || a.x() == b.x()) continue;
+      const double z = a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x());
+      top = std::max(top, z);
+      bottom = std::min(bottom, z);
+    }
+    if (!(top > bottom)) continue;
+    e.x.push_back(x);
+    e.dorsalZ.push_back(top);
+    e.ventralZ.push_back(bottom);
+  }
+  return e;
+}
+
+std::vector<double> smoothWithin(const std::vector<double>& y, double tolerance) {
+  if (y.size() < 3 || !(tolerance > 0.0)) return y;
+  // The fit's largest deviation grows with λ: bisect log λ for the largest that keeps within.
+  double lo = -6.0, hi = 12.0;
+  if (maxDeviation(penalizedFit(y, std::pow(10.0, lo)), y) > tolerance) return y;
+  if (maxDeviation(penalizedFit(y, std::pow(10.0, hi)), y) <= tolerance) return penalizedFit(y, std::pow(10.0, hi));
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (maxDeviation(penalizedFit(y, std::pow(10.0, mid)), y) <= tolerance ? lo : hi) = mid;
+  }
+  return penalizedFit(y, std::pow(10.0, lo));
+}
+
+CorrectionStation CurveCorrection::at(double x) const {
+  if (profile.empty()) return {};
+  if (x <= profile.front().xMm) return lerp(profile.front(), profile.front(), 0.0, x);
+  if (x >= profile.back().xMm) return lerp(profile.back(), profile.back(), 0.0, x);
+  const double s = (x - profile.front().xMm) / stepMm;
+  const std::size_t i = std::min(static_cast<std::size_t>(s), profile.size() - 2);
+  return lerp(profile[i], profile[i + 1], std::clamp((x - profile[i].xMm) / (profile[i + 1].xMm - profile[i].xMm), 0.0, 1.0), x);
+}
+
+Point3 CurveCorrection::apply(const Point3& p) const {
+  if (!any()) return p;
+  const CorrectionStation c = at(p.x());
+  const double h = c.modelDorsalZ - c.modelVentralZ;
+  double dz = 0.5 * (c.dorsalMm + c.ventralMm);
+  if (h > 1e-6) {
+    const double w = (p.z() - c.modelVentralZ) / h;
+    if (w >= 1.0) dz = c.dorsalMm;                                               // flat past the back (C1 there)
+    else if (w <= 0.0) dz = c.ventralMm + 2.0 * (c.dorsalMm - c.ventralMm) * w;  // its tangent past the belly
+    else dz = c.dorsalMm + (c.ventralMm - c.dorsalMm) * (1.0 - w) * (1.0 - w);
+  }
+  return {p.x(), p.y(), p.z() + dz};
+}
+
+CurveCorrection computeCorrection(const CurveSet& curves, const std::vector<Eigen::Vector2d>& photoOutline,
+                                  const CorrectionOptions& options) {
+  const double L = curves.bodyLengthMm;
+  if (!(L > 0.0) || !(options.stepMm > 0.0)) throwGeometryError("the correction needs a body length and a positive step");
+  CurveCorrection out;
+  out.photoToleranceMm = options.photoToleranceMm;
+  out.toleranceMm = std::hypot(options.photoToleranceMm, options.curveToleranceMm);
+  out.stepMm = options.stepMm;
+  const int n = static_cast<int>(std::ceil(L / options.stepMm - 1e-9)) + 1;
+  std::vector<double> xs;
+  for (int i = 0; i < n; ++i) xs.push_back(std::min(L, i * options.stepMm));
+
+  // The model's edges everywhere (at the tips the outline's ends: the two rails meet there).
+  const std::vector<Eigen::Vector2d> model = lateralOutline(curves);
+  out.profile.resize(xs.size());
+  {
+    std::vector<double> inner(xs.begin() + 1, xs.end() - 1);
+    const LateralEdges e = edgesAt(model, inner);
+    for (std::size_t i = 0; i < xs.size(); ++i) out.profile[i].xMm = xs[i];
+    std::size_t k = 0;
+    for (std::size_t i = 1; i + 1 < xs.size(); ++i) {
+      while (k + 1 < e.x.size() && e.x[k] < xs[i]) ++k;
+      if (e.x.empty()) break;
+      out.profile[i].modelDorsalZ = e.dorsalZ[k];
+      out.profile[i].modelVentralZ = e.ventralZ[k];
+    }
+    out.profile.front().modelDorsalZ = out.profile.front().modelVentralZ = 0.5 * (model.front().y() + model.back().y());
+    const Eigen::Vector2d& tail = model[model.size() / 2];
+    out.profile.back().modelDorsalZ = out.profile.back().modelVentralZ = tail.y();
+  }
+
+  // The photo's edges over the measured span.
+  const double first = options.endMarginFraction * L, last = (1.0 - options.endMarginFraction) * L;
+  std::vector<std::size_t> measured;
+  std::vector<double> rawD, rawV;
+  {
+    std::vector<double> span;
+    for (double x : xs)
+      if (x >= first && x <= last) span.push_back(x);
+    const LateralEdges photo = edgesAt(photoOutline, span);
+    const LateralEdges mine = edgesAt(model, photo.x);
+    for (std::size_t k = 0, j = 0; k < photo.x.size(); ++k) {
+      while (j < mine.x.size() && mine.x[j] < photo.x[k]) ++j;
+      if (j == mine.x.size() || mine.x[j] != photo.x[k]) continue;
+      const auto i = static_cast<std::size_t>(std::lround(photo.x[k] / options.stepMm));
+      measured.push_back(i);
+      rawD.push_back(photo.dorsalZ[k] - mine.dorsalZ[j]);
+      rawV.push_back(photo.ventralZ[k] - mine.ventralZ[j]);
+    }
+  }
+  if (measured.size() < 10) throwGeometryError("the photo's outline does not cover the model's body: no correction measured");
+  // A gap in the measured stations (the outline misses them) would make the spline's steps
+  // uneven: the smoothing runs over the measured values in order, which is what they are.
+  const std::vector<double> smoothD = smoothWithin(rawD, options.photoToleranceMm);
+  const std::vector<double> smoothV = smoothWithin(rawV, options.photoToleranceMm);
+  for (std::size_t k = 0; k < measured.size(); ++k) {
+    CorrectionStation& s = out.profile[measured[k]];
+    s.measured = true;
+    s.measuredDorsalMm = rawD[k];
+    s.measuredVentralMm = rawV[k];
+    s.dorsalMm = smoothD[k];
+    s.ventralMm = smoothV[k];
+  }
+  // Outside the measured span: the snout end holds the first value; the tail end continues
+  // the line through the last 5 % of the body (a bend grows toward the tail tip).
+  const std::size_t i0 = measured.front(), i1 = measured.back();
+  for (std::size_t i = 0; i < i0; ++i) {
+    out.profile[i].dorsalMm = out.profile[i0].dorsalMm;
+    out.profile[i].ventralMm = out.profile[i0].ventralMm;
+  }
+  {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
+    const double from = out.profile[i1].xMm - 0.05 * L;
+    for (std::size_t i = i0; i <= i1; ++i) {
+      const CorrectionStation& s = out.profile[i];
+      if (!s.measured || s.xMm < from) continue;
+      const double y = 0.5 * (s.dorsalMm + s.ventralMm);
+      sx += s.xMm, sy += y, sxx += s.xMm * s.xMm, sxy += s.xMm * y, ++cnt;
+    }
+    const double det = cnt * sxx - sx * sx;
+    const double slope = cnt > 2 && det > 0 ? (cnt * sxy - sx * sy) / det : 0.0;
+    for (std::size_t i = i1 + 1; i < out.profile.size(); ++i) {
+      const double dx = out.profile[i].xMm - out.profile[i1].xMm;
+      out.profile[i].dorsalMm = out.profile[i1].dorsalMm + slope * dx;
+      out.profile[i].ventralMm = out.profile[i1].ventralMm + slope * dx;
+    }
+  }
+  // The placement's uncertainty: a line fitted to the dorsal rail's digitized points over the
+  // head, each off by the digitizer's accuracy per axis (curveTolerance/√3).
+  double centre = 0.0, offsetSigma = 0.0;
+  {
+    std::vector<double> xa;
+    for (const DigitizedPoint& p : curves.dorsalRail.points)
+      if (p.position.x() >= options.anchorStartFraction * L && p.position.x() <= options.anchorEndFraction * L) xa.push_back(p.position.x());
+    const double sigma = options.curveToleranceMm / std::sqrt(3.0);
+    if (xa.size() >= 3) {
+      for (double x : xa) centre += x;
+      centre /= static_cast<double>(xa.size());
+      double sxx = 0.0;
+      for (double x : xa) sxx += (x - centre) * (x - centre);
+      out.tiltUncertainty = options.gaugeSigmas * sigma / std::sqrt(sxx);
+      offsetSigma = options.gaugeSigmas * sigma / std::sqrt(static_cast<double>(xa.size()));
+    }
+  }
+  // The gate: none within the tolerance, all beyond twice it.
+  for (CorrectionStation& s : out.profile) {
+    const double t = std::hypot(out.toleranceMm, offsetSigma + out.tiltUncertainty * std::abs(s.xMm - centre));
+    s.toleranceMm = t;
+    auto gate = [t](double d) { return t > 0.0 ? d * smoothstep((std::abs(d) - t) / t) : d; };
+    s.dorsalMm = gate(s.dorsalMm);
+    s.ventralMm = gate(s.ventralMm);
+    summarise(s);
+    out.maxMoveMm = std::max({out.maxMoveMm, std::abs(s.dorsalMm), std::abs(s.ventralMm)});
+  }
+
+
+  return out;
+}
+
+void applyCorrection(CurveSet& curves, const CurveCorrection& correction) {
+  if (!correction.any()) return;
+  auto move = [&](FairedCurve& c) {
+    for (DigitizedPoint& p : c.points) p.position = correction.apply(p.position);
+    if (!c.curve.IsNull()) {
+      Handle(Geom_BSplineCurve) copy = Handle(Geom_BSplineCurve)::DownCast(c.curve->Copy());  // the set's copies share it
+      for (int i = 1; i <= copy->NbPoles(); ++i) {
+        const gp_Pnt q = copy->Pole(i);
+        const Point3 moved = correction.apply({q.X(), q.Y(), q.Z()});
+        copy->SetPole(i, gp_Pnt(moved.x(), moved.y(), moved.z()));
+      }
+      c.curve = copy;
+    }
+  };
+  move(curves.dorsalRail);
+  move(curves.ventralRail);
+  for (FairedCurve& s : curves.sections) {
+    move(s);
+    s.dorsal.point = correction.apply(s.dorsal.point);
+    s.ventral.point = correction.apply(s.ventral.point);
+  }
+  const Point3 snout(0.0, 0.0, 0.0), tail(curves.bodyLengthMm, 0.0, 0.0);
+  curves.snoutTipShift = correction.apply(snout + curves.snoutTipShift) - snout;
+  curves.tailTipShift = correction.apply(tail + curves.tailTipShift) - tail;
+}
+
+}  // namespace bodymodel

@@ -1,0 +1,218 @@
+#include "bodymodel/photo/registration.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "bodymodel/error.hpp"
+#include "bodymodel/photo_correction.hpp"
+
+namespace bodymodel::photo {
+namespace {
+
+using Points = std::vector<Eigen::Vector2d>;
+
+Eigen::Vector2d transform(const Eigen::Matrix3d& t, const Eigen::Vector2d& p) {
+  return t.topLeftCorner<2, 2>() * p + t.topRightCorner<2, 1>();
+}
+
+// A closed polyline resampled at `spacing` of arc length.
+Points resampleClosed(const Points& outline, double spacing) {
+  Points out;
+  const std::size_t n = outline.size();
+  double carried = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = outline[i], b = outline[(i + 1) % n];
+    const double length = (b - a).norm();
+    double s = carried;
+    while (s < length) {
+      out.push_back(a + (b - a) * (s / length));
+      s += spacing;
+    }
+    carried = s - length;
+  }
+  return out;
+}
+
+// Closest points on a polyline (closed: its last point joins its first; brute force over the
+// segments).
+class ClosestOnOutline {
+ public:
+  explicit ClosestOnOutline(Points outline) : p_(std::move(outline)) {}
+  struct Hit {
+    Eigen::Vector2d point;
+  };
+  Hit operator()(const Eigen::Vector2d& q) const {
+    double best = std::numeric_limits<double>::infinity();
+    Hit hit{p_.front()};
+    const std::size_t n = p_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d& a = p_[i];
+      const Eigen::Vector2d d = p_[(i + 1) % n] - a;
+      const double len2 = d.squaredNorm();
+      const double t = len2 > 0.0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+      const Eigen::Vector2d c = a + t * d;
+      const double dist = (q - c).squaredNorm();
+      if (dist < best) best = dist, hit = {c};
+    }
+    return hit;
+  }
+
+ private:
+  Points p_;
+};
+
+struct Fit {
+  Eigen::Matrix3d gridToBody = Eigen::Matrix3d::Identity();
+  double rmsMm = std::numeric_limits<double>::infinity();
+};
+
+// Trimmed ICP from a start: each step pairs every photo point with its closest model point and
+// fits the similarity to the closest `trim` share of the pairs (point to point, by Umeyama:
+// point-to-line steps with a free scale can collapse the outline onto a point of the model's).
+Fit icp(const Points& photo, const ClosestOnOutline& closest, Eigen::Matrix3d start, const RegistrationOptions& o) {
+  Fit fit;
+  fit.gridToBody = start;
+  const std::size_t n = photo.size();
+  std::vector<double> d(n);
+  std::vector<ClosestOnOutline::Hit> hits(n);
+  std::vector<Eigen::Vector2d> moved(n);
+  std::vector<std::size_t> order(n);
+  const std::size_t keep = std::max<std::size_t>(3, static_cast<std::size_t>(o.trimFraction * n));
+  for (int it = 0; it < o.iterations; ++it) {
+    for (std::size_t i = 0; i < n; ++i) {
+      moved[i] = transform(fit.gridToBody, photo[i]);
+      hits[i] = closest(moved[i]);
+      d[i] = (hits[i].point - moved[i]).norm();
+    }
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep - 1), order.end(),
+                     [&](std::size_t a, std::size_t b) { return d[a] < d[b]; });
+    double sum = 0.0;
+    std::vector<Eigen::Vector2d> q;
+    std::vector<ClosestOnOutline::Hit> h;
+    for (std::size_t k = 0; k < keep; ++k) {
+      q.push_back(moved[order[k]]);
+      h.push_back(hits[order[k]]);
+      sum += d[order[k]] * d[order[k]];
+    }
+    fit.rmsMm = std::sqrt(sum / keep);
+    Eigen::Matrix2Xd src(2, static_cast<Eigen::Index>(keep)), dst(2, static_cast<Eigen::Index>(keep));
+    for (std::size_t k = 0; k < keep; ++k) src.col(static_cast<Eigen::Index>(k)) = q[k], dst.col(static_cast<Eigen::Index>(k)) = h[k].point;
+    const Eigen::Matrix3d step = Eigen::umeyama(src, dst, true);
+    fit.gridToBody = step * fit.gridToBody;
+    if ((step - Eigen::Matrix3d::Identity()).norm() < 1e-10) break;
+  }
+  return fit;
+}
+
+// The starts: the photo's principal axis onto the body axis, the snout at either end, as taken
+// (proper) or mirrored; the photo's centroid onto the model's, its extent onto the body length.
+std::vector<std::pair<Eigen::Matrix3d, bool>> starts(const Points& photo, const Points& model, double bodyLengthMm) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero(), cm = Eigen::Vector2d::Zero();
+  for (const auto& p : photo) c += p;
+  c /= static_cast<double>(photo.size());
+  for (const auto& p : model) cm += p;
+  cm /= static_cast<double>(model.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& p : photo) cov += (p - c) * (p - c).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  const Eigen::Vector2d u = eig.eigenvectors().col(1);  // the largest
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& p : photo) lo = std::min(lo, (p - c).dot(u)), hi = std::max(hi, (p - c).dot(u));
+  const double scale = bodyLengthMm / std::max(hi - lo, 1e-9);
+  std::vector<std::pair<Eigen::Matrix3d, bool>> out;
+  for (int mirrored = 0; mirrored < 2; ++mirrored)
+    for (int flip = 0; flip < 2; ++flip) {
+      const Eigen::Vector2d ex = flip ? Eigen::Vector2d(-u) : u;
+      // Rows: body x along ex; body z along ex turned by +90° (proper) or −90° (mirrored).
+      const Eigen::Vector2d ez = mirrored ? Eigen::Vector2d(ex.y(), -ex.x()) : Eigen::Vector2d(-ex.y(), ex.x());
+      Eigen::Matrix2d r;
+      r.row(0) = ex.transpose();
+      r.row(1) = ez.transpose();
+      Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
+      t.topLeftCorner<2, 2>() = scale * r;
+      t.topRightCorner<2, 1>() = cm - scale * r * c;
+      out.emplace_back(t, mirrored == 1);
+    }
+  return out;
+}
+
+// Refines the placement (scale kept) on the head: rigid ICP of the photo's dorsal edge and
+// snout against the model's, from the snout to anchorEnd of the length (the belly is left out:
+// a distension starts in the head).
+Eigen::Matrix3d anchorOnHead(const Eigen::Matrix3d& gridToBody, const Points& photo, const Points& model,
+                             double bodyLengthMm, double anchorStart, double anchorEnd, const RegistrationOptions& o) {
+  const double xEnd = anchorEnd * bodyLengthMm, xSnout = anchorStart * bodyLengthMm;
+  std::vector<double> stations;
+  for (double x = 0.0; x <= xEnd + 5.0; x += 0.5) stations.push_back(x);
+  const LateralEdges edges = edgesAt(model, stations);
+  auto midline = [&](double x) {  // the model's midline at x (nearest station)
+    const auto it = std::lower_bound(edges.x.begin(), edges.x.end(), x);
+    const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - edges.x.begin()), edges.x.size() - 1);
+    return 0.5 * (edges.dorsalZ[i] + edges.ventralZ[i]);
+  };
+  auto inHead = [&](const Eigen::Vector2d& p) { return p.x() <= xEnd && (p.x() <= xSnout || p.y() >= midline(p.x())); };
+  Points head;
+  for (const auto& p : model)
+    if (inHead(p)) head.push_back(p);
+  if (head.size() < 10 || edges.x.empty()) return gridToBody;
+  const ClosestOnOutline closest(head);  // an open piece: its closing segment runs inside the body, away from the edge
+  Eigen::Matrix3d t = gridToBody;
+  for (int it = 0; it < o.iterations; ++it) {
+    std::vector<Eigen::Vector2d> src, dst;
+    for (const auto& p : photo) {
+      const Eigen::Vector2d q = transform(t, p);
+      if (!inHead(q)) continue;
+      src.push_back(q);
+      dst.push_back(closest(q).point);
+    }
+    if (src.size() < 10) break;
+    Eigen::Matrix2Xd a(2, static_cast<Eigen::Index>(src.size())), b(2, static_cast<Eigen::Index>(src.size()));
+    for (std::size_t k = 0; k < src.size(); ++k) a.col(static_cast<Eigen::Index>(k)) = src[k], b.col(static_cast<Eigen::Index>(k)) = dst[k];
+    const Eigen::Matrix3d step = Eigen::umeyama(a, b, false);  // rigid: the scale is the whole outline's
+    t = step * t;
+    if ((step - Eigen::Matrix3d::Identity()).norm() < 1e-9) break;
+  }
+  return t;
+}
+
+}  // namespace
+
+Registration registerLateralPhoto(const Points& modelOutline, double bodyLengthMm, const Points& photoOutlineMm,
+                                  const std::string& photo, const RegistrationOptions& o) {
+  if (photoOutlineMm.size() < 20 || modelOutline.size() < 20 || !(bodyLengthMm > 0.0))
+    throwInputError({photo, 0, 0}, fmt::format("{}: the fish's outline on the photo has too few points to register the model to it", photo));
+  const Points samples = resampleClosed(photoOutlineMm, o.spacingMm);
+  const ClosestOnOutline closest(resampleClosed(modelOutline, 0.5 * o.spacingMm));
+  Fit proper, mirrored;
+  const Points model = resampleClosed(modelOutline, o.spacingMm);
+  for (const auto& [start, isMirrored] : starts(samples, model, bodyLengthMm)) {
+    const Fit f = icp(samples, closest, start, o);
+    Fit& best = isMirrored ? mirrored : proper;
+    if (f.rmsMm < best.rmsMm) best = f;
+  }
+  if (mirrored.rmsMm < proper.rmsMm)
+    throwInputError({photo, 0, 0},
+                    fmt::format("{}: the photo shows the other side of the fish (it is mirrored): the model's outline fits it "
+                                "mirrored with {:.3f} mm RMS, as taken with {:.3f} mm; the lateral photo must show the fish's "
+                                "left side (its right side toward the grid): flip the photo left to right, or take the other one",
+                                photo, mirrored.rmsMm, proper.rmsMm));
+  Registration r;
+  r.gridToBody = anchorOnHead(proper.gridToBody, samples, model, bodyLengthMm, o.anchorStartFraction, o.anchorEndFraction, o);
+  r.scale = 1.0 / std::sqrt(std::abs(r.gridToBody.topLeftCorner<2, 2>().determinant()));
+  r.rmsMm = proper.rmsMm;
+  r.mirroredRmsMm = mirrored.rmsMm;
+  for (const auto& p : photoOutlineMm) r.outlineBody.push_back(transform(r.gridToBody, p));
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& p : r.outlineBody) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
+  r.photoLengthMm = (hi - lo) * r.scale;
+  return r;
+}
+
+}  // namespace bodymodel::photo
