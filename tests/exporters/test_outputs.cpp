@@ -102,7 +102,8 @@ TEST(Outputs, FormatsOfTheRecipeDecideTheFiles) {
   const fs::path out = scratch("formats");
   const auto paths = writeOutputs(m, out);
   EXPECT_EQ(paths, (std::vector<std::string>{"low-15x6.obj", "low-15x6-ascii.stl", "high-70x22.obj", "high-70x22-ascii.stl",
-                                            "print-ascii.stl", "curves.json", "tracking.json", "manifest.json"}));
+                                            "print-ascii.stl", "corrections.csv", "curves.json", "tracking.json",
+                                            "manifest.json"}));  // the sample has a lateral photo: its corrections
   fs::remove_all(out);
 }
 
@@ -173,6 +174,8 @@ TEST(Outputs, EachMeshEntryCountsWhatItsFileHolds) {
 // warnings.txt (listed in the manifest) with at most 10,000 lines.
 TEST(Outputs, ManyWarningsAreSummarisedByKind) {
   BodyModel m = sample();
+  ASSERT_TRUE(m.warnings.empty());  // the sample has none: one of another kind first
+  m.warnings.push_back(Warning{SourceLocation{}, "the dorsal photo is not used yet: the lateral bend and the width are not corrected"});
   for (std::size_t i = 0; i < 200000; ++i)
     m.warnings.push_back(Warning{SourceLocation{"session.txt", i + 10, 0}, "duplicate point in 'dorsal rail' removed (repeats line " +
                                                                              std::to_string(i + 9) + ")"});
