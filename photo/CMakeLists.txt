@@ -8,7 +8,7 @@ add_library(bodymodel::photo ALIAS bodymodel_photo)
 target_include_directories(bodymodel_photo PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(bodymodel_photo
   PUBLIC bodymodel::modeler
-  PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> fmt::fmt opencv_core opencv_imgproc ${CMAKE_DL_LIBS})
+  PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> fmt::fmt opencv_core opencv_imgproc CGAL::CGAL ${CMAKE_DL_LIBS})
 # The headers only (for the function's type); the soname is what dlopen looks for at run time.
 target_include_directories(bodymodel_photo SYSTEM PRIVATE $<TARGET_PROPERTY:opencv_imgcodecs,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(bodymodel_photo PRIVATE BODYMODEL_IMGCODECS_LIBRARY="$<TARGET_SONAME_FILE_NAME:opencv_imgcodecs>")

@@ -231,6 +231,12 @@ void planCorrection(std::vector<PlannedOutput>& plan, const BodyModel& m) {
                   json{{"path", "corrections.csv"}, {"kind", "corrections"}, {"format", "csv"}, {"stations", m.correction->table.size()}},
                   0.0, [text](const fs::path& file) { writeTextFile(file, text); },
                   plainCheck([text](const fs::path& file) { detail::checkWrittenText(file, text); })});
+  if (m.correction->figurePng.empty()) return;
+  auto png = std::make_shared<const std::string>(m.correction->figurePng);
+  plan.push_back({"correction.png",
+                  json{{"path", "correction.png"}, {"kind", "correction-figure"}, {"format", "png"}, {"bytes", png->size()}}, 0.0,
+                  [png](const fs::path& file) { writeTextFile(file, *png); },
+                  plainCheck([png](const fs::path& file) { detail::checkWrittenText(file, *png); })});
 }
 
 json correctionJson(const BodyModel& m) {
@@ -251,6 +257,8 @@ json correctionJson(const BodyModel& m) {
                               {"silhouette", c.silhouetteAccuracyMm}, {"comparison", c.correction.toleranceMm},
                               {"tilt_rad", c.correction.tiltUncertainty}}},
           {"max_move_mm", c.applied ? c.correction.maxMoveMm : 0.0},
+          {"parallax", c.cameraHeightMm ? json{{"camera_height_mm", *c.cameraHeightMm}, {"lift_mm", c.liftMm}} : json(nullptr)},
+          {"figure", c.figurePng.empty() ? json(nullptr) : json("correction.png")},
           {"stations", stations}};
 }
 

@@ -76,6 +76,9 @@ void validate(const Recipe& recipe) {
   const Checker check(recipe);
   unitScaleToMm(recipe.input.units, check.origin("input.units"));
   check.positive("photos.grid_mm", recipe.photos.gridMm, "mm");
+  if (recipe.photos.cameraHeightMm) check.positive("photos.camera_height_mm", *recipe.photos.cameraHeightMm, "mm");
+  if (!(recipe.photos.liftMm >= 0.0 && std::isfinite(recipe.photos.liftMm)))
+    check.fail("photos.lift_mm", fmt::format("must be 0 or a positive number of mm, found {}", recipe.photos.liftMm));
   check.positive("tolerances.digitizer_mm", recipe.curves.digitizerToleranceMm, "mm");
   check.positive("tolerances.rail_contact_mm", recipe.curves.railContactMm, "mm");
   check.positive("tolerances.surface_mm", recipe.sweep.toleranceMm, "mm");

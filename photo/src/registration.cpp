@@ -1,5 +1,9 @@
 #include "bodymodel/photo/registration.hpp"
 
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Simple_cartesian.h>
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
@@ -39,32 +43,37 @@ Points resampleClosed(const Points& outline, double spacing) {
   return out;
 }
 
-// Closest points on a polyline (closed: its last point joins its first; brute force over the
-// segments).
+// Closest points on a polyline (closed: its last point joins its first), through CGAL's AABB
+// tree of its segments (in the z = 0 plane): ICP asks for every photo point at every step.
 class ClosestOnOutline {
  public:
-  explicit ClosestOnOutline(Points outline) : p_(std::move(outline)) {}
+  explicit ClosestOnOutline(const Points& outline) {
+    const std::size_t n = outline.size();
+    segments_.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d &a = outline[i], &b = outline[(i + 1) % n];
+      segments_.emplace_back(Kernel::Point_3(a.x(), a.y(), 0.0), Kernel::Point_3(b.x(), b.y(), 0.0));
+    }
+    tree_.insert(segments_.begin(), segments_.end());
+    tree_.build();
+    tree_.accelerate_distance_queries();
+  }
+  ClosestOnOutline(const ClosestOnOutline&) = delete;  // the tree points into segments_
+  ClosestOnOutline& operator=(const ClosestOnOutline&) = delete;
   struct Hit {
     Eigen::Vector2d point;
   };
   Hit operator()(const Eigen::Vector2d& q) const {
-    double best = std::numeric_limits<double>::infinity();
-    Hit hit{p_.front()};
-    const std::size_t n = p_.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector2d& a = p_[i];
-      const Eigen::Vector2d d = p_[(i + 1) % n] - a;
-      const double len2 = d.squaredNorm();
-      const double t = len2 > 0.0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-      const Eigen::Vector2d c = a + t * d;
-      const double dist = (q - c).squaredNorm();
-      if (dist < best) best = dist, hit = {c};
-    }
-    return hit;
+    const Kernel::Point_3 c = tree_.closest_point(Kernel::Point_3(q.x(), q.y(), 0.0));
+    return {Eigen::Vector2d(c.x(), c.y())};
   }
 
  private:
-  Points p_;
+  using Kernel = CGAL::Simple_cartesian<double>;
+  using Segments = std::vector<Kernel::Segment_3>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, Segments::const_iterator>>>;
+  Segments segments_;
+  Tree tree_;
 };
 
 struct Fit {

@@ -7,7 +7,9 @@
 
 #include "bodymodel/importers/digitizer.hpp"
 #include "bodymodel/importers/recipe_reader.hpp"
+#include "bodymodel/photo/correction_figure.hpp"
 #include "bodymodel/photo/grid_calibration.hpp"
+#include "bodymodel/photo/parallax.hpp"
 #include "bodymodel/photo/read_photo.hpp"
 #include "bodymodel/photo/registration.hpp"
 #include "bodymodel/photo/silhouette.hpp"
@@ -55,6 +57,56 @@ void requireNamedFilesExist(const Recipe& recipe) {
 constexpr double kSilhouetteAccuracyPx = 1.0;
 constexpr double kLengthWarningFraction = 0.02;  // specimen and photo lengths differing by more: a warning
 
+// A 2-D point through a homogeneous 2-D transform.
+Eigen::Vector2d transformed(const Eigen::Matrix3d& t, const Eigen::Vector2d& p) { return (t * p.homogeneous()).hnormalized(); }
+
+std::vector<Eigen::Vector2d> transformed(const Eigen::Matrix3d& t, const std::vector<Eigen::Vector2d>& points) {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.push_back(transformed(t, p));
+  return out;
+}
+
+// The model's half-width along its body axis as it lies on the photo's grid (registration
+// placed it): 0 at the snout and the tail tip, each section's largest |y| at its station.
+photo::WidthProfile widthOnTheGrid(const CurveSet& curves, const photo::Registration& registration) {
+  const Eigen::Matrix3d bodyToGrid = registration.gridToBody.inverse();
+  const double L = curves.bodyLengthMm, s = registration.scale;
+  photo::WidthProfile profile;
+  profile.snoutMm = transformed(bodyToGrid, Eigen::Vector2d(0.0, 0.0));
+  profile.tailMm = transformed(bodyToGrid, Eigen::Vector2d(L, 0.0));
+  profile.alongMm.push_back(0.0);
+  profile.halfWidthMm.push_back(0.0);
+  for (const FairedCurve& section : curves.sections) {
+    if (!(section.stationMm > 0.0 && section.stationMm < L) || section.curve.IsNull()) continue;
+    double halfWidth = 0.0;
+    constexpr int kSamples = 128;
+    const double t0 = section.curve->FirstParameter(), t1 = section.curve->LastParameter();
+    for (int i = 0; i < kSamples; ++i) halfWidth = std::max(halfWidth, std::abs(section.curve->Value(t0 + (t1 - t0) * i / kSamples).Y()));
+    if (section.stationMm * s <= profile.alongMm.back()) continue;
+    profile.alongMm.push_back(section.stationMm * s);
+    profile.halfWidthMm.push_back(halfWidth * s);
+  }
+  profile.alongMm.push_back(L * s);
+  profile.halfWidthMm.push_back(0.0);
+  return profile;
+}
+
+// correction.png: the photo with the model's lateral outline before and after the correction,
+// drawn where the camera sees it (back through the parallax when that was corrected).
+std::string correctionFigure(const photo::Image& image, const photo::GridCalibration& calibration, const photo::Silhouette& silhouette,
+                             const photo::Registration& registration, const CurveSet& curves, const PhotoCorrection& c,
+                             const std::optional<photo::WidthProfile>& profile, const photo::ParallaxOptions& parallax) {
+  CurveSet after = curves;
+  if (c.applied) applyCorrection(after, c.correction);
+  const Eigen::Matrix3d bodyToGrid = registration.gridToBody.inverse();
+  auto onPhoto = [&](const CurveSet& set) {
+    std::vector<Eigen::Vector2d> grid = transformed(bodyToGrid, lateralOutline(set));
+    return profile ? photo::applyParallax(grid, calibration, *profile, parallax) : grid;
+  };
+  return photo::renderCorrectionFigure(image, calibration, silhouette.outlinePx, onPhoto(curves), onPhoto(after)).png;
+}
+
 // Calibration, silhouette, registration and the correction's measurement against the lateral photo.
 PhotoCorrection correctAgainstLateralPhoto(const std::filesystem::path& file, const Recipe& recipe, const CurveSet& curves,
                                            Warnings& warnings) {
@@ -69,8 +121,19 @@ PhotoCorrection correctAgainstLateralPhoto(const std::filesystem::path& file, co
   photo::RegistrationOptions registrationOptions;
   registrationOptions.anchorStartFraction = options.anchorStartFraction;
   registrationOptions.anchorEndFraction = options.anchorEndFraction;
-  const photo::Registration registration =
-      photo::registerLateralPhoto(lateralOutline(curves), L, silhouette.outlineMm, name, registrationOptions);
+  const std::vector<Eigen::Vector2d> modelOutline = lateralOutline(curves);
+  photo::Registration registration = photo::registerLateralPhoto(modelOutline, L, silhouette.outlineMm, name, registrationOptions);
+  // Parallax: the outline seen on the photo lies above the grid (half the fish's width, plus
+  // its lift); with the camera's height it is moved to the rails' plane and registered again.
+  std::optional<photo::WidthProfile> profile;
+  photo::ParallaxOptions parallax;
+  if (recipe.photos.cameraHeightMm) {
+    parallax.cameraHeightMm = *recipe.photos.cameraHeightMm;
+    parallax.liftMm = recipe.photos.liftMm;
+    profile = widthOnTheGrid(curves, registration);
+    const auto railPlane = photo::correctParallax(silhouette.outlineMm, calibration, *profile, parallax);
+    registration = photo::registerLateralPhoto(modelOutline, L, railPlane, name, registrationOptions);
+  }
   photo::checkGridSpacing(name, recipe.photos.gridMm, registration.photoLengthMm, L);
   if (std::abs(registration.scale - 1.0) > kLengthWarningFraction)
     warnings.push_back({{name, 0, 0}, fmt::format("the fish is {:.2f} mm long on the photo and the specimen {:.2f} mm: they differ "
@@ -88,8 +151,12 @@ PhotoCorrection correctAgainstLateralPhoto(const std::filesystem::path& file, co
   c.silhouetteAccuracyMm = kSilhouetteAccuracyPx / calibration.pxPerMm;
   options.photoToleranceMm = std::hypot(c.calibrationRmsMm, c.silhouetteAccuracyMm) / registration.scale;  // in model mm
   options.curveToleranceMm = recipe.curves.digitizerToleranceMm;
+  c.cameraHeightMm = recipe.photos.cameraHeightMm;
+  c.liftMm = recipe.photos.liftMm;
+  c.applied = recipe.photos.correct;
   c.correction = computeCorrection(curves, registration.outlineBody, options);
   for (const FairedCurve& s : curves.sections) c.table.push_back(c.correction.at(s.stationMm));
+  c.figurePng = correctionFigure(image, calibration, silhouette, registration, curves, c, profile, parallax);
   return c;
 }
 

@@ -103,7 +103,7 @@ TEST(Outputs, FormatsOfTheRecipeDecideTheFiles) {
   const fs::path out = scratch("formats");
   const auto paths = writeOutputs(m, out);
   EXPECT_EQ(paths, (std::vector<std::string>{"low-15x6.obj", "low-15x6-ascii.stl", "high-70x22.obj", "high-70x22-ascii.stl",
-                                            "print-ascii.stl", "corrections.csv", "curves.json", "points.json", "tracking.json",
+                                            "print-ascii.stl", "corrections.csv", "correction.png", "curves.json", "points.json", "tracking.json",
                                             "high-70x22-faces.csv", "high-70x22-nodes.csv", "report.html",
                                             "manifest.json"}));
   fs::remove_all(out);

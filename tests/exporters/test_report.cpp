@@ -139,7 +139,13 @@ TEST(Report, FiguresHoldWhatTheBuildMade) {
   for (const auto& input : manifest["input_checksums"]) EXPECT_NE(html.find(input["sha256"].get<std::string>()), std::string::npos);
   EXPECT_NE(html.find(manifest["tool"].get<std::string>()), std::string::npos);
   EXPECT_NE(html.find("<canvas id=\"viewer\""), std::string::npos);
-  EXPECT_NE(html.find("No reference photo given."), std::string::npos);  // the sample's build has no correction files
+  // The sample has a lateral photo: the figure inlined and one table row per section.
+  EXPECT_NE(html.find("<img id=\"fig-correction\" alt=\"correction\" src=\"data:image/png;base64,"), std::string::npos);
+  EXPECT_EQ(html.find("No reference photo given."), std::string::npos);
+  const std::size_t table = html.find("<table id=\"corrections\">");
+  ASSERT_NE(table, std::string::npos);
+  const std::string rows = html.substr(table, html.find("</table>", table) - table);
+  EXPECT_EQ(count(rows, "<tr>"), 1 + manifest["correction"]["stations"].size());
 }
 
 TEST(Report, TheManifestChecksumsAreTheInputsSha256) {

@@ -45,12 +45,15 @@ struct WrittenCast {
   fs::path recipe;
 };
 
+// `cameraHeightMm` > 0: the photo is taken from that height (with its parallax), and the recipe
+// says so when `recipeKnowsCamera`.
 WrittenCast writeCast(const SimulateOptions& o, const fs::path& dir, bool correct = true, bool mirrorPhoto = false,
-                      double recipeGridMm = 10.0) {
+                      double recipeGridMm = 10.0, double cameraHeightMm = 0.0, bool recipeKnowsCamera = true) {
   WrittenCast w{simulateCast(o), dir / "recipe.toml"};
   writeMicroScribeText(w.cast.session, dir / "session.txt", {3, true, false});
   PhotoRenderOptions photoOptions;
   photoOptions.seed = o.seed;
+  photoOptions.cameraHeightMm = cameraHeightMm;
   fitGridToBody(photoOptions, w.cast.body);
   LateralPhoto photo = renderLateralPhoto(ParametricBody(w.cast.body), photoOptions);
   if (mirrorPhoto)  // the other side of the fish: the image flipped left to right
@@ -60,6 +63,7 @@ WrittenCast writeCast(const SimulateOptions& o, const fs::path& dir, bool correc
   writePng(photo, dir / "photo-lateral.png");
   std::ofstream(w.recipe) << "[input]\nfiles = [\"session.txt\"]\nunits = \"mm\"\n\n[photos]\nlateral = \"photo-lateral.png\"\n"
                           << "grid_mm = " << recipeGridMm << "\ncorrect = " << (correct ? "true" : "false")
+                          << (cameraHeightMm > 0 && recipeKnowsCamera ? "\ncamera_height_mm = " + std::to_string(cameraHeightMm) : "")
                           << "\n\n[tolerances]\ndigitizer_mm = 0.2\n";
   return w;
 }
@@ -171,4 +175,45 @@ TEST(PhotoCorrection, AGridSpacingThreePercentOffIsRecoveredAsTheScaleWithAWarni
   EXPECT_TRUE(warned);
   // The photo is scaled to the specimen: an undistorted cast is not corrected.
   EXPECT_LT(m.correction->correction.maxMoveMm, 0.05);
+}
+
+// A photo from a camera 300 mm above the grid shows the fish's outline (half its width above
+// the grid) magnified about the nadir. Told the camera's height, the build moves the outline
+// back to the rails' plane: the photo's scale is the specimen's again, and an undistorted cast
+// is left as it is. Not told, the magnification shows in the scale.
+TEST(PhotoCorrection, TheCameraHeightCorrectsTheOutlinesParallax) {
+  SimulateOptions o;
+  o.seed = 8;
+  const WrittenCast told = writeCast(o, scratch("parallax-told"), true, false, 10.0, 300.0, true);
+  const BodyModel m = build(recipeFromInputs({told.recipe}));
+  ASSERT_TRUE(m.correction);
+  ASSERT_TRUE(m.correction->cameraHeightMm);
+  EXPECT_DOUBLE_EQ(*m.correction->cameraHeightMm, 300.0);
+  EXPECT_LT(m.correction->correction.maxMoveMm, 0.05);  // the undistorted cast is left as it is
+  const WrittenCast untold = writeCast(o, scratch("parallax-untold"), true, false, 10.0, 300.0, false);
+  const BodyModel n = build(recipeFromInputs({untold.recipe}));
+  ASSERT_TRUE(n.correction);
+  EXPECT_FALSE(n.correction->cameraHeightMm);
+  std::printf("registration scale with the camera height %.5f, without %.5f; largest correction %.3f mm, without %.3f mm\n",
+              m.correction->registrationScale, n.correction->registrationScale, m.correction->correction.maxMoveMm,
+              n.correction->correction.maxMoveMm);
+  // Without the camera's height the magnified outline reads as a distension of the undistorted
+  // cast, and the photo as larger than the specimen (seed 8: +1.35 %; told: −0.24 %).
+  EXPECT_GT(n.correction->correction.maxMoveMm, 0.3);
+  EXPECT_GT(std::abs(n.correction->registrationScale - 1.0), 5.0 * std::abs(m.correction->registrationScale - 1.0));
+}
+
+// correction.png: the build makes the figure from the photo and writes it with the outputs; the
+// manifest names it. (Its content is checked in tests/photo/test_correction_figure.cpp.)
+TEST(PhotoCorrection, TheBeforeAfterFigureIsMadeAndWritten) {
+  SimulateOptions o;
+  o.seed = 9;
+  o.bendMm = 6.0;
+  const WrittenCast w = writeCast(o, scratch("figure"), true);
+  const BodyModel m = build(recipeFromInputs({w.recipe}));
+  ASSERT_TRUE(m.correction);
+  const std::string& png = m.correction->figurePng;
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_EQ(build(recipeFromInputs({w.recipe})).correction->figurePng, png);  // the same bytes again
 }

@@ -23,6 +23,7 @@
 // curves' and the registration's placement, which is held on the head) none is applied, beyond twice it all of it, in between a smooth
 // share.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,9 @@ struct PhotoCorrection {
   double calibrationRmsMm = 0.0;     // the grid's residual
   double silhouetteAccuracyMm = 0.0; // the outline's stated accuracy
   bool applied = true;               // false: photos.correct = false, measured only
+  std::optional<double> cameraHeightMm;  // set: the outline was corrected for parallax (photos.camera_height_mm)
+  double liftMm = 0.0;               // with it: the fish's lift above the grid
+  std::string figurePng;             // correction.png: the photo with the model's outline before and after
   CurveCorrection correction;
   std::vector<CorrectionStation> table;  // at the sections' stations
 };

@@ -32,6 +32,9 @@ struct PhotoOptions {
   double gridMm = 10.0;                          // spacing of the photo's grid lines, mm
   bool correct = true;                           // correct the curves against the lateral photo; false:
                                                  // measure and report the correction, apply none
+  std::optional<double> cameraHeightMm;          // the camera's height above the grid, mm; set: the outline's
+                                                 // parallax is corrected (unset: none, docs/photo.md says how much)
+  double liftMm = 0.0;                           // how far the fish floats above the grid, mm (with cameraHeightMm)
 };
 
 // The poseable tracking model written as tracking.json (bodymodel::tracking).
