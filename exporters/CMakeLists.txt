@@ -6,5 +6,5 @@ target_include_directories(bodymodel_exporters PUBLIC $<BUILD_INTERFACE:${CMAKE_
 target_link_libraries(bodymodel_exporters
   PUBLIC bodymodel::modeler bodymodel::tracking nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> TKXSBase TKSTEP TKIGES TKSTEPBase TKSTEPAttr TKSTEP209
-          assimp::assimp OpenMeshCore CGAL::CGAL ZLIB::ZLIB)
+          assimp::assimp OpenMeshCore CGAL::CGAL ZLIB::ZLIB OpenSSL::Crypto)
 bodymodel_install_library(bodymodel_exporters)

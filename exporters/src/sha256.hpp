@@ -1,6 +1,6 @@
 #pragma once
 // SHA-256 of a file, for the input checksums of manifest.json (private to the exporters layer;
-// FIPS 180-4, no library of the project has it).
+// OpenSSL's libcrypto computes it).
 #include <filesystem>
 #include <string>
 #include <string_view>
