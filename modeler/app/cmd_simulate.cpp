@@ -28,6 +28,7 @@ struct SimulateArgs {
   SimulateOptions options;
   bool unlabelled = false;
   bool noPhoto = false;
+  double cameraHeightMm = 0.0;  // > 0: the photo taken from this height, with its parallax
   bool force = false;
 };
 
@@ -49,7 +50,7 @@ std::string speciesName(const std::string& species) {
   return "Apteronotus albifrons";
 }
 
-std::string recipeToml(const SimulateOptions& o, bool withPhoto) {
+std::string recipeToml(const SimulateOptions& o, bool withPhoto, double cameraHeightMm) {
   // Tolerance: the simulated digitizer accuracy (kept above the file's rounding when noise is 0).
   const double tolerance = std::max(o.noiseMm, 0.01);
   std::string text = fmt::format(
@@ -58,6 +59,7 @@ std::string recipeToml(const SimulateOptions& o, bool withPhoto) {
       "up = \"auto\"              # or a digitizer-frame axis like \"+z\"\n",
       speciesName(o.species), o.seed, o.units);
   if (withPhoto) text += "\n[photos]\nlateral = \"photo-lateral.png\"\ngrid_mm = 10.0\n";
+  if (withPhoto && cameraHeightMm > 0.0) text += fmt::format("camera_height_mm = {}\n", cameraHeightMm);
   text += fmt::format("\n[tolerances]\ndigitizer_mm = {}\n", tolerance);
   text += "\n[outputs]\nlow = \"15x6\"\nhigh = \"70x22\"\n";
   return text;
@@ -78,7 +80,7 @@ void runSimulate(const SimulateArgs& args) {
   text.decimals = options.units == "in" ? 4 : 3;
   text.labelled = options.labelled;
   writeMicroScribeText(cast.session, dir / "session.txt", text);
-  writeTextFile(dir / "recipe.toml", recipeToml(options, !args.noPhoto));
+  writeTextFile(dir / "recipe.toml", recipeToml(options, !args.noPhoto, args.cameraHeightMm));
 
   const ParametricBody body(cast.body);
   const TruthFiles files;
@@ -90,6 +92,7 @@ void runSimulate(const SimulateArgs& args) {
   if (!args.noPhoto) {
     PhotoRenderOptions photoOptions;
     photoOptions.seed = options.seed;
+    photoOptions.cameraHeightMm = args.cameraHeightMm;
     fitGridToBody(photoOptions, cast.body);
     const LateralPhoto photo = renderLateralPhoto(body, photoOptions);
     PhotoTruth t;
@@ -103,8 +106,16 @@ void runSimulate(const SimulateArgs& args) {
     t.gridToPixel = photo.gridToPixel;
     t.bodyToPixel = photo.bodyToPixel;
     t.lens = photo.lens;
-    const std::vector<Eigen::Vector2d> outline = body.lateralOutline(200);  // enough for a check; keeps truth.json small
-    for (const auto& p : outline) t.outlinePx.push_back(photo.bodyToImage(p));
+    t.cameraHeightMm = photo.cameraHeightMm;
+    t.liftMm = photo.liftMm;
+    t.nadirGridMm = photo.nadirGridMm;
+    if (args.cameraHeightMm > 0.0) {  // the outline as the camera sees it, every few points (keeps truth.json small)
+      const std::size_t step = std::max<std::size_t>(1, photo.outlinePx.size() / 400);
+      for (std::size_t i = 0; i < photo.outlinePx.size(); i += step) t.outlinePx.push_back(photo.outlinePx[i]);
+    } else {
+      const std::vector<Eigen::Vector2d> outline = body.lateralOutline(200);  // enough for a check; keeps truth.json small
+      for (const auto& p : outline) t.outlinePx.push_back(photo.bodyToImage(p));
+    }
     writePng(photo, dir / t.file);
     photoTruth = t;
   }
@@ -134,6 +145,9 @@ void addSimulateCommand(CLI::App& app) {
   sub->add_flag("--unlabelled", args->unlabelled, "no label lines: curves separated by blank lines only");
   sub->add_flag("--shuffle", args->options.shuffleCurves, "write the curves in a random (seeded) order");
   sub->add_flag("--no-photo", args->noPhoto, "do not render photo-lateral.png");
+  sub->add_option("--camera-height", args->cameraHeightMm,
+                  "photograph from this height above the grid, mm, with its parallax (the recipe says so); default: none")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("-o,--output", args->output, "output folder: new, empty or an earlier simulation (all or nothing)")->required();
   sub->add_flag("--force", args->force, "write into a non-empty folder that is no earlier simulation (its other files are kept)");
   sub->callback([args] { runSimulate(*args); });

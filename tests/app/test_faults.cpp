@@ -108,10 +108,10 @@ TEST(BuildFaults, AFullDiskIsExit2NamingTheDestinationAndLeavesTheOldOutputAsItW
   const References& ref = references();
   const fs::path out = mountPoint / "out";
   int failed = 0, written = 0;
-  // Sizes from far too small to just enough (the new set takes about 8.6 MB, report.html 2 MB
-  // of it), with and without an earlier output (about 100 KB) in place.
+  // Sizes from far too small to just enough (the new set takes about 10.2 MB: report.html 2.5 MB
+  // of it, correction.png 0.4 MB), with and without an earlier output (about 100 KB) in place.
   for (const bool withOld : {false, true}) {
-    for (const int kib : {16, 150, 900, 2600, 4300, 5500, 6600, 7600, 8200, 8600, 9200, 10500}) {
+    for (const int kib : {16, 150, 900, 2600, 4300, 5500, 6600, 7600, 8600, 9400, 10000, 11000, 12500}) {
       SCOPED_TRACE((withOld ? "over an earlier output, " : "") + std::to_string(kib) + " KiB");
       const SmallDisk disk(mountPoint, kib);
       ASSERT_TRUE(disk.mounted());

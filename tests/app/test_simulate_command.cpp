@@ -107,6 +107,27 @@ TEST(SimulateCommand, InchesUnlabelledShuffledNoPhoto) {
   fs::remove_all(out.parent_path());
 }
 
+// A photo taken from 300 mm: its recipe names the camera's height, its truth the parallax, and
+// a build of the (undistorted) cast corrects the parallax and moves nothing.
+TEST(SimulateCommand, CameraHeightGivesAPhotoWithParallaxThatTheBuildCorrects) {
+  const fs::path out = scratch("camera");
+  ASSERT_EQ(run("simulate --seed 3 --camera-height 300 -o \"" + out.string() + "\"", out.string() + ".log"), 0)
+      << slurp(out.string() + ".log");
+  EXPECT_NE(slurp(out / "recipe.toml").find("camera_height_mm = 300"), std::string::npos);
+  const auto truth = nlohmann::json::parse(slurp(out / "truth.json"));
+  ASSERT_TRUE(truth["photo"].contains("parallax"));
+  EXPECT_EQ(truth["photo"]["parallax"]["camera_height_mm"], 300.0);
+  const fs::path built = out.string() + "-built";
+  ASSERT_EQ(run("build \"" + (out / "recipe.toml").string() + "\" -o \"" + built.string() + "\" --quiet", built.string() + ".log"), 0)
+      << slurp(built.string() + ".log");
+  const auto manifest = nlohmann::json::parse(slurp(built / "manifest.json"));
+  EXPECT_EQ(manifest["correction"]["parallax"]["camera_height_mm"], 300.0);
+  EXPECT_LT(manifest["correction"]["max_move_mm"].get<double>(), 0.05);
+  EXPECT_NEAR(manifest["correction"]["registration"]["scale"].get<double>(), 1.0, 0.005);
+  EXPECT_TRUE(fs::exists(built / "correction.png"));
+  fs::remove_all(out.parent_path());
+}
+
 TEST(SimulateCommand, UnknownSpeciesOrBadOptionIsAnInputErrorAndWritesNothing) {
   const fs::path out = scratch("bad");
   EXPECT_EQ(run("simulate --species eigenmannia -o \"" + out.string() + "\"", out.string() + ".log"), 2);

@@ -83,11 +83,12 @@ TEST_F(TerminalProgress, ThroughAPipeOrWithQuietThereIsNone) {
   EXPECT_EQ(piped.out.find('\r'), std::string::npos) << piped.out;
   EXPECT_EQ(piped.out.find("done in"), std::string::npos) << piped.out;
   EXPECT_NE(piped.out.find("outputs in "), std::string::npos) << piped.out;
-  const auto quiet = runInTerminal(slowBuild("quiet") + " --quiet");
+  // A surface tolerance the sample's curves cannot meet: a warning with its figures.
+  const auto quiet = runInTerminal(slowBuild("quiet") + " --quiet --surface-tolerance 0.01");
   ASSERT_EQ(quiet.status, 0) << quiet.out;
   EXPECT_EQ(quiet.out.find(kEraseLine), std::string::npos) << quiet.out;
   EXPECT_EQ(quiet.out.find("done in"), std::string::npos) << quiet.out;
-  // --quiet keeps the warnings (the sample names a photo that is not used yet).
+  // --quiet keeps the warnings.
   EXPECT_NE(quiet.out.find("warning:"), std::string::npos) << quiet.out;
 }
 
