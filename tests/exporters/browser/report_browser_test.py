@@ -161,6 +161,9 @@ COUNTS = """JSON.stringify((() => {
     worst: n('#worst-points tr') - 1,
     poses: [n('#fig-pose-top .pose-rest'), n('#fig-pose-top .pose-lateral'), n('#fig-pose-side .pose-rest'), n('#fig-pose-side .pose-dv')],
     correction: n('#fig-correction') + n('#corrections tr') + n('#no-correction'),
+    correctionImage: document.getElementById('fig-correction')
+        ? [document.getElementById('fig-correction').naturalWidth, document.getElementById('fig-correction').naturalHeight] : null,
+    correctionRows: n('#corrections tr'),
     warnings: n('#warning-list li'),
     timings: n('#timing-table tr') - 1,
     inputs: n('#input-table tr') - 1,
@@ -213,6 +216,11 @@ def check_page(devtools, report, manifest, curves):
     expect(counts["worst"] == len(manifest["quality"]["worst_points"]), f"worst points listed {counts['worst']}")
     expect(counts["poses"] == [low_faces] * 4, f"posed faces {counts['poses']}")
     expect(counts["correction"] >= 1, "no correction section content")
+    if "correction" in manifest:  # a photo was given: its figure decoded, and one table row per station
+        expect(counts["correctionImage"] is not None and min(counts["correctionImage"]) > 100,
+               f"the correction figure is {counts['correctionImage']}")
+        expect(counts["correctionRows"] == 1 + len(manifest["correction"]["stations"]),
+               f"correction table rows {counts['correctionRows']}, stations {len(manifest['correction']['stations'])}")
     expect(counts["warnings"] == len(manifest["warnings"]), f"warnings listed {counts['warnings']}")
     expect(counts["timings"] == len(manifest["timings_ms"]), f"timings listed {counts['timings']}")
     expect(counts["inputs"] == len(manifest["input_checksums"]), f"inputs listed {counts['inputs']}")
