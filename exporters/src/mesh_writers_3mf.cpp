@@ -15,6 +15,7 @@
 #include "bodymodel/exporters/mesh_writers.hpp"
 #include "bodymodel/text_file.hpp"
 #include "mesh_writers_common.hpp"
+#include "xml_text.hpp"
 #include "zip_package.hpp"
 
 namespace bodymodel {
@@ -35,21 +36,6 @@ constexpr std::string_view kRelationships =
     "</Relationships>\n";
 
 
-std::string xmlEscaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 // The format strings are compiled (FMT_COMPILE): the same text, written in two thirds of the
 // time of one parsed at run time. Each coordinate has 10 significant digits of its double.
 std::string modelXml(const Mesh& mesh, const MeshWriteOptions& options) {
@@ -63,7 +49,7 @@ std::string modelXml(const Mesh& mesh, const MeshWriteOptions& options) {
                  "xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n"
                  "<metadata name=\"Title\">{0}</metadata>\n"
                  "<resources>\n<object id=\"1\" type=\"model\" name=\"{0}\">\n<mesh>\n<vertices>\n",
-                 xmlEscaped(detail::specimenLabel(options)));
+                 detail::xmlEscaped(detail::specimenLabel(options)));
   for (const Eigen::Vector3d& p : mesh.vertices)
     fmt::format_to(out, FMT_COMPILE("<vertex x=\"{:.10g}\" y=\"{:.10g}\" z=\"{:.10g}\"/>\n"), p.x(), p.y(), p.z());
   fmt::format_to(out, "</vertices>\n<triangles>\n");

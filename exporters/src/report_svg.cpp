@@ -11,6 +11,8 @@
 #include <set>
 #include <tuple>
 
+#include "xml_text.hpp"
+
 namespace bodymodel::detail::report {
 namespace {
 
@@ -202,18 +204,6 @@ Mesh clustered(const Mesh& mesh, double cellMm) {
   return out;
 }
 
-std::string escaped(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escaped(std::string_view text) { return xmlEscaped(text); }
 
 }  // namespace bodymodel::detail::report

@@ -72,7 +72,7 @@ void shadedFaces(Figure& figure, const Mesh& mesh, const std::vector<std::string
 // that collapse dropped: a light copy of a fine mesh to draw.
 Mesh clustered(const Mesh& mesh, double cellMm);
 
-// Text with &, <, >, " written as entities.
+// Text with &, <, >, " and ' written as entities (xml_text.hpp).
 std::string escaped(std::string_view text);
 
 }  // namespace bodymodel::detail::report
