@@ -67,28 +67,25 @@ std::vector<Eigen::Vector2d> transformed(const Eigen::Matrix3d& t, const std::ve
   return out;
 }
 
-// The model's half-width along its body axis as it lies on the photo's grid (registration
-// placed it): 0 at the snout and the tail tip, each section's largest |y| at its station.
-photo::WidthProfile widthOnTheGrid(const CurveSet& curves, const photo::Registration& registration) {
+// The height of the model's outline above the photo's grid along its body axis (registration
+// placed it): the fish lies level on its side, resting on its widest part, so its mid-plane,
+// where the rails lie, is its largest half-width (the sections' largest |y|) above the grid
+// everywhere.
+photo::WidthProfile outlineHeightOnTheGrid(const CurveSet& curves, const photo::Registration& registration) {
   const Eigen::Matrix3d bodyToGrid = registration.gridToBody.inverse();
   const double L = curves.bodyLengthMm, s = registration.scale;
+  double largest = 0.0;
+  for (const FairedCurve& section : curves.sections) {
+    if (section.curve.IsNull()) continue;
+    constexpr int kSamples = 128;
+    const double t0 = section.curve->FirstParameter(), t1 = section.curve->LastParameter();
+    for (int i = 0; i < kSamples; ++i) largest = std::max(largest, std::abs(section.curve->Value(t0 + (t1 - t0) * i / kSamples).Y()));
+  }
   photo::WidthProfile profile;
   profile.snoutMm = transformed(bodyToGrid, Eigen::Vector2d(0.0, 0.0));
   profile.tailMm = transformed(bodyToGrid, Eigen::Vector2d(L, 0.0));
-  profile.alongMm.push_back(0.0);
-  profile.halfWidthMm.push_back(0.0);
-  for (const FairedCurve& section : curves.sections) {
-    if (!(section.stationMm > 0.0 && section.stationMm < L) || section.curve.IsNull()) continue;
-    double halfWidth = 0.0;
-    constexpr int kSamples = 128;
-    const double t0 = section.curve->FirstParameter(), t1 = section.curve->LastParameter();
-    for (int i = 0; i < kSamples; ++i) halfWidth = std::max(halfWidth, std::abs(section.curve->Value(t0 + (t1 - t0) * i / kSamples).Y()));
-    if (section.stationMm * s <= profile.alongMm.back()) continue;
-    profile.alongMm.push_back(section.stationMm * s);
-    profile.halfWidthMm.push_back(halfWidth * s);
-  }
-  profile.alongMm.push_back(L * s);
-  profile.halfWidthMm.push_back(0.0);
+  profile.alongMm = {0.0, L * s};
+  profile.halfWidthMm = {largest * s, largest * s};
   return profile;
 }
 
@@ -130,7 +127,7 @@ PhotoCorrection correctAgainstLateralPhoto(const std::filesystem::path& file, co
   if (recipe.photos.cameraHeightMm) {
     parallax.cameraHeightMm = *recipe.photos.cameraHeightMm;
     parallax.liftMm = recipe.photos.liftMm;
-    profile = widthOnTheGrid(curves, registration);
+    profile = outlineHeightOnTheGrid(curves, registration);
     const auto railPlane = photo::correctParallax(silhouette.outlineMm, calibration, *profile, parallax);
     registration = photo::registerLateralPhoto(modelOutline, L, railPlane, name, registrationOptions);
   }

@@ -96,9 +96,26 @@ double LateralPhoto::grey(int column, int row) const {
   return sum / channels / (bitDepth == 16 ? 65535.0 : 255.0);
 }
 
-double heightAboveGridMm(const ParametricBody& body, PhotoView view, double x, double liftMm) {
-  const ParametricBody::Widest widest = body.widestPoint(x);
-  return liftMm + (view == PhotoView::Lateral ? widest.halfWidth : std::max(0.0, widest.z - body.ventralZ(x)));
+double largestHalfWidthMm(const ParametricBody& body) {
+  double largest = 0.0;
+  for (double x = 0.0; x <= body.length(); x += 0.25) largest = std::max(largest, body.widestPoint(x).halfWidth);
+  return largest;
+}
+
+OutlineHeight::OutlineHeight(const ParametricBody& body, PhotoView view, double liftMm)
+    : body_(body), view_(view), liftMm_(liftMm) {
+  if (view_ == PhotoView::Lateral) {
+    restingHalfWidthMm_ = largestHalfWidthMm(body);
+    max_ = liftMm_ + restingHalfWidthMm_;
+  } else {
+    for (double x = 0.0; x <= body.length(); x += 0.25) max_ = std::max(max_, atMm(x));
+  }
+}
+
+double OutlineHeight::atMm(double x) const {
+  if (view_ == PhotoView::Lateral) return liftMm_ + restingHalfWidthMm_;
+  const ParametricBody::Widest widest = body_.widestPoint(x);
+  return liftMm_ + std::max(0.0, widest.z - body_.ventralZ(x));
 }
 
 namespace {
@@ -157,13 +174,14 @@ LateralPhoto renderView(const ParametricBody& body, PhotoView view, const PhotoR
   photo.liftMm = o.liftMm;
   photo.nadirGridMm = applyHomography(photo.gridToPixel.inverse(), photo.lens.centre);
   const Eigen::Vector2d nadir = photo.nadirGridMm;
-  const AlongBody heightAbove = tabulate(body, [&](double x) { return heightAboveGridMm(body, view, x, o.liftMm); });
-  if (cameraHeight > 0.0 && !(cameraHeight > 2.0 * *std::max_element(heightAbove.values.begin(), heightAbove.values.end())))
+  const OutlineHeight outlineHeight(body, view, o.liftMm);
+  const AlongBody heightAbove = tabulate(body, [&](double x) { return outlineHeight.atMm(x); });
+  if (cameraHeight > 0.0 && !(cameraHeight > 2.0 * outlineHeight.maxMm()))
     throwInputError({}, "photo options: the camera must be more than twice the fish's height above the grid");
   for (const auto& p : outline) {
     if (cameraHeight > 0.0) {
       const Eigen::Vector2d g = applyHomography(bodyToGrid, p);
-      const double d = heightAboveGridMm(body, view, p.x(), o.liftMm);
+      const double d = outlineHeight.atMm(p.x());
       photo.outlinePx.push_back(photo.gridToImage(nadir + (g - nadir) * (cameraHeight / (cameraHeight - d))));
     } else {
       photo.outlinePx.push_back(photo.bodyToImage(p));

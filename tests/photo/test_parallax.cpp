@@ -27,15 +27,16 @@ photo::WidthProfile constantProfile(double halfWidth) {
   return w;
 }
 
-// The truth body's half-width along its axis as it lies on the rendered photo's grid.
+// The height of the truth body's outline (its mid-plane) along its axis as it lies on the
+// rendered photo's grid: level, its largest half-width everywhere (the fish rests on its
+// widest part).
 photo::WidthProfile truthProfile(const LateralPhoto& p) {
   photo::WidthProfile w;
   w.snoutMm = applyHomography(p.bodyToGrid, {0.0, 0.0});
   w.tailMm = applyHomography(p.bodyToGrid, {truthBody().length(), 0.0});
-  for (double x = 0.0; x <= truthBody().length() + 1e-9; x += 0.5) {
-    w.alongMm.push_back(x);
-    w.halfWidthMm.push_back(truthBody().widestPoint(x).halfWidth);
-  }
+  const double resting = largestHalfWidthMm(truthBody());
+  w.alongMm = {0.0, truthBody().length()};
+  w.halfWidthMm = {resting, resting};
   return w;
 }
 

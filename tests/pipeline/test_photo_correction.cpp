@@ -177,10 +177,12 @@ TEST(PhotoCorrection, AGridSpacingThreePercentOffIsRecoveredAsTheScaleWithAWarni
   EXPECT_LT(m.correction->correction.maxMoveMm, 0.05);
 }
 
-// A photo from a camera 300 mm above the grid shows the fish's outline (half its width above
-// the grid) magnified about the nadir. Told the camera's height, the build moves the outline
-// back to the rails' plane: the photo's scale is the specimen's again, and an undistorted cast
-// is left as it is. Not told, the magnification shows in the scale.
+// A photo from a camera 300 mm above the grid shows the fish's outline (its mid-plane, the
+// largest half-width above the grid for a fish lying level) magnified about the nadir by
+// d/(D − d), about 1.9 % on the sample. Told the camera's height, the build moves the outline
+// back to the rails' plane and the photo's scale is the specimen's again; not told, the
+// registration takes the magnification for a larger fish (the magnification of a level outline
+// is a similarity, so in both cases an undistorted cast is not corrected).
 TEST(PhotoCorrection, TheCameraHeightCorrectsTheOutlinesParallax) {
   SimulateOptions o;
   o.seed = 8;
@@ -189,7 +191,6 @@ TEST(PhotoCorrection, TheCameraHeightCorrectsTheOutlinesParallax) {
   ASSERT_TRUE(m.correction);
   ASSERT_TRUE(m.correction->cameraHeightMm);
   EXPECT_DOUBLE_EQ(*m.correction->cameraHeightMm, 300.0);
-  EXPECT_LT(m.correction->correction.maxMoveMm, 0.05);  // the undistorted cast is left as it is
   const WrittenCast untold = writeCast(o, scratch("parallax-untold"), true, false, 10.0, 300.0, false);
   const BodyModel n = build(recipeFromInputs({untold.recipe}));
   ASSERT_TRUE(n.correction);
@@ -197,10 +198,10 @@ TEST(PhotoCorrection, TheCameraHeightCorrectsTheOutlinesParallax) {
   std::printf("registration scale with the camera height %.5f, without %.5f; largest correction %.3f mm, without %.3f mm\n",
               m.correction->registrationScale, n.correction->registrationScale, m.correction->correction.maxMoveMm,
               n.correction->correction.maxMoveMm);
-  // Without the camera's height the magnified outline reads as a distension of the undistorted
-  // cast, and the photo as larger than the specimen (seed 8: +1.35 %; told: −0.24 %).
-  EXPECT_GT(n.correction->correction.maxMoveMm, 0.3);
-  EXPECT_GT(std::abs(n.correction->registrationScale - 1.0), 5.0 * std::abs(m.correction->registrationScale - 1.0));
+  EXPECT_NEAR(m.correction->registrationScale, 1.0, 0.003);
+  EXPECT_GT(n.correction->registrationScale - 1.0, 0.015);
+  EXPECT_LT(m.correction->correction.maxMoveMm, 0.05);
+  EXPECT_LT(n.correction->correction.maxMoveMm, 0.05);
 }
 
 // correction.png: the build makes the figure from the photo and writes it with the outputs; the

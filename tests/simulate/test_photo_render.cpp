@@ -327,11 +327,12 @@ TEST(PhotoRender, ParallaxMagnifiesTheOutlineAboutTheNadir) {
   // same direction; the grid is where it was (same placement and camera as without parallax).
   const Eigen::Matrix3d pixelToGrid = seen.gridToPixel.inverse();
   const auto outline = body().lateralOutline();
+  const double largestHalfWidth = largestHalfWidthMm(body());
   double worst = 0.0, largest = 0.0;
   for (std::size_t i = 0; i < outline.size(); i += 10) {
     const Eigen::Vector2d g = applyHomography(seen.bodyToGrid, outline[i]);
     const Eigen::Vector2d s = applyHomography(pixelToGrid, seen.lens.undistort(seen.outlinePx[i]));
-    const double d = body().widestPoint(outline[i].x()).halfWidth + 2.0;
+    const double d = largestHalfWidth + 2.0;  // the fish lies level, on its widest part
     const Eigen::Vector2d expected = (g - nadir) * (d / (300.0 - d));
     worst = std::max(worst, (s - g - expected).norm());
     largest = std::max(largest, (s - g).norm());

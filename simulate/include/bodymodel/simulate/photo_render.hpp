@@ -13,7 +13,7 @@
 //
 // Two views: lateral (the fish on its side, its x–z silhouette) and dorsal (seen from above,
 // its x–y silhouette: the width profile). Parallax (cameraHeightMm > 0): the outline lies
-// above the grid — the widest extent's height above the fish's lowest side, plus liftMm — and
+// above the grid (OutlineHeight: on the side view the body's largest half-width, plus liftMm) and
 // a camera at that height above the grid sees it magnified about its nadir (the grid point
 // under the image centre): seen = c + (g − c)·D/(D − d). Without it (the default) the
 // outline lies in the grid plane.
@@ -105,10 +105,24 @@ LateralPhoto renderLateralPhoto(const ParametricBody& body, const PhotoRenderOpt
 // pattern, grid and camera.
 LateralPhoto renderDorsalPhoto(const ParametricBody& body, const PhotoRenderOptions& options = {});
 
-// The outline's height above the grid at body x in a view, as the renderer's parallax uses it:
-// lateral, the widest point's half-width; dorsal, the widest point's height above the ventral
-// edge; plus the lift.
-double heightAboveGridMm(const ParametricBody& body, PhotoView view, double x, double liftMm);
+// The outline's height above the grid along the body in a view, as the renderer's parallax
+// uses it, plus the lift. Lateral: the fish lies level on its side, resting on its widest
+// part, so its mid-plane (where the outline, the rails, lies) is the body's largest half-width
+// above the grid everywhere. Dorsal: the widest point's height above the ventral edge at x.
+class OutlineHeight {
+ public:
+  OutlineHeight(const ParametricBody& body, PhotoView view, double liftMm);
+  double atMm(double x) const;  // at body x
+  double maxMm() const { return max_; }
+
+ private:
+  const ParametricBody& body_;
+  PhotoView view_;
+  double liftMm_, restingHalfWidthMm_ = 0.0, max_ = 0.0;
+};
+
+// The body's largest half-width (its largest |y|), found on a 0.25 mm scan along x.
+double largestHalfWidthMm(const ParametricBody& body);
 
 // A grid large enough for the body: at least 15 mm of paper grid beyond its length and height
 // each side, in whole grid steps (the defaults, 220 × 60 mm, for the 190 mm albifrons).
