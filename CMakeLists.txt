@@ -33,6 +33,7 @@ find_package(fmt CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
+find_package(TIFF REQUIRED)
 include(cmake/BodymodelOpenCascade.cmake)  # bodymodel::opencascade_headers: OCC's include path
 
 # Install rules and the CMake package (docs/install.md); the generated version header.

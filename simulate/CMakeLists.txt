@@ -7,5 +7,5 @@ add_library(bodymodel::simulate ALIAS bodymodel_simulate)
 target_include_directories(bodymodel_simulate PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(bodymodel_simulate
   PUBLIC bodymodel::modeler
-  PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus opencv_core opencv_imgproc PNG::PNG ZLIB::ZLIB JPEG::JPEG)
+  PRIVATE $<BUILD_INTERFACE:bodymodel_warnings> nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus opencv_core opencv_imgproc bodymodel::photo)
 bodymodel_install_library(bodymodel_simulate)

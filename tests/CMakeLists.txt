@@ -35,11 +35,11 @@ bodymodel_add_suite(test_pipeline pipeline bodymodel::pipeline bodymodel::export
 bodymodel_add_suite(test_tracking tracking bodymodel::tracking bodymodel::pipeline bodymodel::importers nlohmann_json::nlohmann_json)
 bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)
 # Reading, calibrating and segmenting the simulator's photos.
-bodymodel_add_suite(test_photo photo bodymodel::photo bodymodel::simulate opencv_core opencv_imgproc opencv_imgcodecs fmt::fmt)
-# A program that links bodymodel::photo loads imgcodecs only when it reads a photo.
+bodymodel_add_suite(test_photo photo bodymodel::photo bodymodel::simulate opencv_core opencv_imgproc opencv_imgcodecs fmt::fmt TIFF::TIFF ZLIB::ZLIB)
+# A program that links bodymodel::photo never loads imgcodecs, not even to read and write photos.
 add_executable(photo_reader_probe probes/photo_reader_probe.cpp)
 target_link_libraries(photo_reader_probe PRIVATE bodymodel::photo bodymodel_warnings)
-add_test(NAME PhotoReader.LoadsImgcodecsOnlyWhenReadingAPhoto
+add_test(NAME PhotoReader.NeverLoadsImgcodecs
   COMMAND photo_reader_probe ${PROJECT_SOURCE_DIR}/samples/albifrons/photo-lateral.png)
 # Simulated digitizing of real fish meshes from ../shared/realdata (skipped when absent).
 bodymodel_add_suite(test_realdata realdata bodymodel::importers bodymodel::pipeline bodymodel::exporters bodymodel::simulate CGAL::CGAL)

@@ -146,12 +146,137 @@ Point3 CurveCorrection::apply(const Point3& p) const {
   double dz = 0.5 * (c.dorsalMm + c.ventralMm);
   if (h > 1e-6) {
     const double w = (p.z() - c.modelVentralZ) / h;
-    if (w >= 1.0) dz = c.dorsalMm;                                               // flat past the back (C1 there)
-    else if (w <= 0.0) dz = c.ventralMm + 2.0 * (c.dorsalMm - c.ventralMm) * w;  // its tangent past the belly
+    if (w >= 1.0) dz = c.dorsalMm;  // flat past the back (C1 there)
+    // past the belly its tangent, for half the height at most: where the height vanishes (at the
+    // tips) w of a point a hair off the rails would be unbounded
+    else if (w <= 0.0) dz = c.ventralMm + 2.0 * (c.dorsalMm - c.ventralMm) * std::max(w, -0.5);
     else dz = c.dorsalMm + (c.ventralMm - c.dorsalMm) * (1.0 - w) * (1.0 - w);
   }
   return {p.x(), p.y(), p.z() + dz};
 }
+
+namespace {
+
+// Step 1: the profile's stations every step from 0 to L, with the model's edges at each (at the
+// tips the outline's ends: the two rails meet there).
+std::vector<CorrectionStation> modelProfile(const std::vector<Eigen::Vector2d>& model, double L, double step) {
+  const int n = static_cast<int>(std::ceil(L / step - 1e-9)) + 1;
+  std::vector<CorrectionStation> profile(static_cast<std::size_t>(n));
+  std::vector<double> inner;
+  for (int i = 0; i < n; ++i) {
+    profile[static_cast<std::size_t>(i)].xMm = std::min(L, i * step);
+    if (i > 0 && i + 1 < n) inner.push_back(profile[static_cast<std::size_t>(i)].xMm);
+  }
+  const LateralEdges e = edgesAt(model, inner);
+  std::size_t k = 0;
+  for (std::size_t i = 1; i + 1 < profile.size() && !e.x.empty(); ++i) {
+    while (k + 1 < e.x.size() && e.x[k] < profile[i].xMm) ++k;
+    profile[i].modelDorsalZ = e.dorsalZ[k];
+    profile[i].modelVentralZ = e.ventralZ[k];
+  }
+  profile.front().modelDorsalZ = profile.front().modelVentralZ = 0.5 * (model.front().y() + model.back().y());
+  const Eigen::Vector2d& tail = model[model.size() / 2];
+  profile.back().modelDorsalZ = profile.back().modelVentralZ = tail.y();
+  return profile;
+}
+
+// Step 2: the photo's edges against the model's over the measured span, smoothed; returns the
+// indices of the measured stations.
+std::vector<std::size_t> measureDifferences(std::vector<CorrectionStation>& profile, const std::vector<Eigen::Vector2d>& model,
+                                            const std::vector<Eigen::Vector2d>& photoOutline, double L, const CorrectionOptions& o) {
+  const double first = o.endMarginFraction * L, last = (1.0 - o.endMarginFraction) * L;
+  std::vector<double> span;
+  for (const CorrectionStation& s : profile)
+    if (s.xMm >= first && s.xMm <= last) span.push_back(s.xMm);
+  const LateralEdges photo = edgesAt(photoOutline, span);
+  const LateralEdges mine = edgesAt(model, photo.x);
+  std::vector<std::size_t> measured;
+  std::vector<double> rawD, rawV;
+  for (std::size_t k = 0, j = 0; k < photo.x.size(); ++k) {
+    while (j < mine.x.size() && mine.x[j] < photo.x[k]) ++j;
+    if (j == mine.x.size() || mine.x[j] != photo.x[k]) continue;
+    measured.push_back(static_cast<std::size_t>(std::lround(photo.x[k] / o.stepMm)));
+    rawD.push_back(photo.dorsalZ[k] - mine.dorsalZ[j]);
+    rawV.push_back(photo.ventralZ[k] - mine.ventralZ[j]);
+  }
+  if (measured.size() < 10) throwGeometryError("the photo's outline does not cover the model's body: no correction measured");
+  // A gap in the measured stations (the outline misses them) would make the spline's steps
+  // uneven: the smoothing runs over the measured values in order, which is what they are.
+  const std::vector<double> smoothD = smoothWithin(rawD, o.photoToleranceMm);
+  const std::vector<double> smoothV = smoothWithin(rawV, o.photoToleranceMm);
+  for (std::size_t k = 0; k < measured.size(); ++k) {
+    CorrectionStation& s = profile[measured[k]];
+    s.measured = true;
+    s.measuredDorsalMm = rawD[k];
+    s.measuredVentralMm = rawV[k];
+    s.dorsalMm = smoothD[k];
+    s.ventralMm = smoothV[k];
+  }
+  return measured;
+}
+
+// Step 3: outside the measured span the snout end holds the first value; the tail end
+// continues the line through the last 5 % of the body (a bend grows toward the tail tip).
+void extendBeyondTheMeasuredSpan(std::vector<CorrectionStation>& profile, std::size_t i0, std::size_t i1, double L) {
+  for (std::size_t i = 0; i < i0; ++i) {
+    profile[i].dorsalMm = profile[i0].dorsalMm;
+    profile[i].ventralMm = profile[i0].ventralMm;
+  }
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
+  const double from = profile[i1].xMm - 0.05 * L;
+  for (std::size_t i = i0; i <= i1; ++i) {
+    const CorrectionStation& s = profile[i];
+    if (!s.measured || s.xMm < from) continue;
+    const double y = 0.5 * (s.dorsalMm + s.ventralMm);
+    sx += s.xMm, sy += y, sxx += s.xMm * s.xMm, sxy += s.xMm * y, ++cnt;
+  }
+  const double det = cnt * sxx - sx * sx;
+  const double slope = cnt > 2 && det > 0 ? (cnt * sxy - sx * sy) / det : 0.0;
+  for (std::size_t i = i1 + 1; i < profile.size(); ++i) {
+    const double dx = profile[i].xMm - profile[i1].xMm;
+    profile[i].dorsalMm = profile[i1].dorsalMm + slope * dx;
+    profile[i].ventralMm = profile[i1].ventralMm + slope * dx;
+  }
+}
+
+// Step 4: the placement's uncertainty, from a line fitted to the dorsal rail's digitized points
+// over the head, each off by the digitizer's accuracy per axis (curveTolerance/√3).
+struct Placement {
+  double centreMm = 0.0;  // the fit's centre along x
+  double offsetMm = 0.0;  // its offset's uncertainty there
+  double tilt = 0.0;      // its tilt's, radians
+};
+
+Placement placementUncertainty(const CurveSet& curves, double L, const CorrectionOptions& o) {
+  std::vector<double> xa;
+  for (const DigitizedPoint& p : curves.dorsalRail.points)
+    if (p.position.x() >= o.anchorStartFraction * L && p.position.x() <= o.anchorEndFraction * L) xa.push_back(p.position.x());
+  Placement out;
+  if (xa.size() < 3) return out;
+  const double sigma = o.curveToleranceMm / std::sqrt(3.0);
+  for (double x : xa) out.centreMm += x;
+  out.centreMm /= static_cast<double>(xa.size());
+  double sxx = 0.0;
+  for (double x : xa) sxx += (x - out.centreMm) * (x - out.centreMm);
+  out.tilt = o.gaugeSigmas * sigma / std::sqrt(sxx);
+  out.offsetMm = o.gaugeSigmas * sigma / std::sqrt(static_cast<double>(xa.size()));
+  return out;
+}
+
+// Step 5: the gate, none within the tolerance and all beyond twice it.
+void gate(CurveCorrection& c, const Placement& placement) {
+  for (CorrectionStation& s : c.profile) {
+    const double t = std::hypot(c.toleranceMm, placement.offsetMm + placement.tilt * std::abs(s.xMm - placement.centreMm));
+    s.toleranceMm = t;
+    auto share = [t](double d) { return t > 0.0 ? smoothstep((std::abs(d) - t) / t) : 1.0; };
+    s.dorsalMm *= share(s.dorsalMm);
+    s.ventralMm *= share(s.ventralMm);
+    summarise(s);
+    c.maxMoveMm = std::max({c.maxMoveMm, std::abs(s.dorsalMm), std::abs(s.ventralMm)});
+  }
+}
+
+}  // namespace
 
 CurveCorrection computeCorrection(const CurveSet& curves, const std::vector<Eigen::Vector2d>& photoOutline,
                                   const CorrectionOptions& options) {
@@ -161,114 +286,13 @@ CurveCorrection computeCorrection(const CurveSet& curves, const std::vector<Eige
   out.photoToleranceMm = options.photoToleranceMm;
   out.toleranceMm = std::hypot(options.photoToleranceMm, options.curveToleranceMm);
   out.stepMm = options.stepMm;
-  const int n = static_cast<int>(std::ceil(L / options.stepMm - 1e-9)) + 1;
-  std::vector<double> xs;
-  for (int i = 0; i < n; ++i) xs.push_back(std::min(L, i * options.stepMm));
-
-  // The model's edges everywhere (at the tips the outline's ends: the two rails meet there).
   const std::vector<Eigen::Vector2d> model = lateralOutline(curves);
-  out.profile.resize(xs.size());
-  {
-    std::vector<double> inner(xs.begin() + 1, xs.end() - 1);
-    const LateralEdges e = edgesAt(model, inner);
-    for (std::size_t i = 0; i < xs.size(); ++i) out.profile[i].xMm = xs[i];
-    std::size_t k = 0;
-    for (std::size_t i = 1; i + 1 < xs.size(); ++i) {
-      while (k + 1 < e.x.size() && e.x[k] < xs[i]) ++k;
-      if (e.x.empty()) break;
-      out.profile[i].modelDorsalZ = e.dorsalZ[k];
-      out.profile[i].modelVentralZ = e.ventralZ[k];
-    }
-    out.profile.front().modelDorsalZ = out.profile.front().modelVentralZ = 0.5 * (model.front().y() + model.back().y());
-    const Eigen::Vector2d& tail = model[model.size() / 2];
-    out.profile.back().modelDorsalZ = out.profile.back().modelVentralZ = tail.y();
-  }
-
-  // The photo's edges over the measured span.
-  const double first = options.endMarginFraction * L, last = (1.0 - options.endMarginFraction) * L;
-  std::vector<std::size_t> measured;
-  std::vector<double> rawD, rawV;
-  {
-    std::vector<double> span;
-    for (double x : xs)
-      if (x >= first && x <= last) span.push_back(x);
-    const LateralEdges photo = edgesAt(photoOutline, span);
-    const LateralEdges mine = edgesAt(model, photo.x);
-    for (std::size_t k = 0, j = 0; k < photo.x.size(); ++k) {
-      while (j < mine.x.size() && mine.x[j] < photo.x[k]) ++j;
-      if (j == mine.x.size() || mine.x[j] != photo.x[k]) continue;
-      const auto i = static_cast<std::size_t>(std::lround(photo.x[k] / options.stepMm));
-      measured.push_back(i);
-      rawD.push_back(photo.dorsalZ[k] - mine.dorsalZ[j]);
-      rawV.push_back(photo.ventralZ[k] - mine.ventralZ[j]);
-    }
-  }
-  if (measured.size() < 10) throwGeometryError("the photo's outline does not cover the model's body: no correction measured");
-  // A gap in the measured stations (the outline misses them) would make the spline's steps
-  // uneven: the smoothing runs over the measured values in order, which is what they are.
-  const std::vector<double> smoothD = smoothWithin(rawD, options.photoToleranceMm);
-  const std::vector<double> smoothV = smoothWithin(rawV, options.photoToleranceMm);
-  for (std::size_t k = 0; k < measured.size(); ++k) {
-    CorrectionStation& s = out.profile[measured[k]];
-    s.measured = true;
-    s.measuredDorsalMm = rawD[k];
-    s.measuredVentralMm = rawV[k];
-    s.dorsalMm = smoothD[k];
-    s.ventralMm = smoothV[k];
-  }
-  // Outside the measured span: the snout end holds the first value; the tail end continues
-  // the line through the last 5 % of the body (a bend grows toward the tail tip).
-  const std::size_t i0 = measured.front(), i1 = measured.back();
-  for (std::size_t i = 0; i < i0; ++i) {
-    out.profile[i].dorsalMm = out.profile[i0].dorsalMm;
-    out.profile[i].ventralMm = out.profile[i0].ventralMm;
-  }
-  {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
-    const double from = out.profile[i1].xMm - 0.05 * L;
-    for (std::size_t i = i0; i <= i1; ++i) {
-      const CorrectionStation& s = out.profile[i];
-      if (!s.measured || s.xMm < from) continue;
-      const double y = 0.5 * (s.dorsalMm + s.ventralMm);
-      sx += s.xMm, sy += y, sxx += s.xMm * s.xMm, sxy += s.xMm * y, ++cnt;
-    }
-    const double det = cnt * sxx - sx * sx;
-    const double slope = cnt > 2 && det > 0 ? (cnt * sxy - sx * sy) / det : 0.0;
-    for (std::size_t i = i1 + 1; i < out.profile.size(); ++i) {
-      const double dx = out.profile[i].xMm - out.profile[i1].xMm;
-      out.profile[i].dorsalMm = out.profile[i1].dorsalMm + slope * dx;
-      out.profile[i].ventralMm = out.profile[i1].ventralMm + slope * dx;
-    }
-  }
-  // The placement's uncertainty: a line fitted to the dorsal rail's digitized points over the
-  // head, each off by the digitizer's accuracy per axis (curveTolerance/√3).
-  double centre = 0.0, offsetSigma = 0.0;
-  {
-    std::vector<double> xa;
-    for (const DigitizedPoint& p : curves.dorsalRail.points)
-      if (p.position.x() >= options.anchorStartFraction * L && p.position.x() <= options.anchorEndFraction * L) xa.push_back(p.position.x());
-    const double sigma = options.curveToleranceMm / std::sqrt(3.0);
-    if (xa.size() >= 3) {
-      for (double x : xa) centre += x;
-      centre /= static_cast<double>(xa.size());
-      double sxx = 0.0;
-      for (double x : xa) sxx += (x - centre) * (x - centre);
-      out.tiltUncertainty = options.gaugeSigmas * sigma / std::sqrt(sxx);
-      offsetSigma = options.gaugeSigmas * sigma / std::sqrt(static_cast<double>(xa.size()));
-    }
-  }
-  // The gate: none within the tolerance, all beyond twice it.
-  for (CorrectionStation& s : out.profile) {
-    const double t = std::hypot(out.toleranceMm, offsetSigma + out.tiltUncertainty * std::abs(s.xMm - centre));
-    s.toleranceMm = t;
-    auto gate = [t](double d) { return t > 0.0 ? d * smoothstep((std::abs(d) - t) / t) : d; };
-    s.dorsalMm = gate(s.dorsalMm);
-    s.ventralMm = gate(s.ventralMm);
-    summarise(s);
-    out.maxMoveMm = std::max({out.maxMoveMm, std::abs(s.dorsalMm), std::abs(s.ventralMm)});
-  }
-
-
+  out.profile = modelProfile(model, L, options.stepMm);
+  const std::vector<std::size_t> measured = measureDifferences(out.profile, model, photoOutline, L, options);
+  extendBeyondTheMeasuredSpan(out.profile, measured.front(), measured.back(), L);
+  const Placement placement = placementUncertainty(curves, L, options);
+  out.tiltUncertainty = placement.tilt;
+  gate(out, placement);
   return out;
 }
 

@@ -5,11 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include <opencv2/imgcodecs.hpp>  // the flags only: the encoder comes from imgcodecs.hpp
 #include <opencv2/imgproc.hpp>
 
 #include "bodymodel/error.hpp"
-#include "imgcodecs.hpp"
+#include "bodymodel/photo/codecs.hpp"
 
 namespace bodymodel::photo {
 namespace {
@@ -117,12 +116,12 @@ CorrectionFigure renderCorrectionFigure(const Image& photo, const GridCalibratio
     cv::putText(figure, fmt::format("{:g} mm", barMm), {x0, y + 24}, cv::FONT_HERSHEY_SIMPLEX, 0.45, text, 1, cv::LINE_8);
   }
 
-  std::vector<unsigned char> bytes;
-  const std::vector<int> parameters{cv::IMWRITE_PNG_COMPRESSION, 6};
-  if (!detail::imencode()(".png", figure, bytes, parameters))
-    throw Error(ErrorKind::Internal, fmt::format("cannot encode the correction figure of {} as PNG", photo.source));
+  cv::cvtColor(figure, figure, cv::COLOR_BGR2RGB);  // drawn in OpenCV's B, G, R order
   CorrectionFigure out;
-  out.png.assign(bytes.begin(), bytes.end());
+  PngOptions png;  // fast: the figure is made in every build with a photo (33 against 180 ms, 0.50 against 0.38 MB)
+  png.level = 1;
+  png.paethOnly = true;
+  out.png = encodePng(figure, png);
   out.width = width;
   out.height = height;
   out.photoHeight = photoHeight;

@@ -6,12 +6,10 @@
 #include <sstream>
 
 #include <opencv2/core.hpp>
-#include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>  // the flags only: the functions come from imgcodecs.hpp
 #include <opencv2/imgproc.hpp>
 
 #include "bodymodel/error.hpp"
-#include "imgcodecs.hpp"
+#include "bodymodel/photo/codecs.hpp"
 
 namespace bodymodel::photo {
 namespace {
@@ -44,18 +42,14 @@ Image decodePhoto(std::string_view bytes, const std::string& name) {
   if (!looksComplete(format, bytes))
     fail(name, fmt::format("the {} photo is truncated (its end is missing; {} bytes): expected the whole file, copy it again", format == Format::Png ? "PNG" : "JPEG",
                            bytes.size()));
-  const detail::Decode decode = detail::imdecode();
-  const cv::Mat raw(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
-  // The decoders' own complaints go to the log; the error below says what matters.
-  const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   cv::Mat decoded;
   try {
-    decoded = decode(raw, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    decoded.release();
+    decoded = format == Format::Png ? decodePng(bytes) : format == Format::Jpeg ? decodeJpeg(bytes) : decodeTiff(bytes);
+  } catch (const DecodeFailure& e) {
+    fail(name, fmt::format("the photo cannot be decoded (damaged or truncated file: {}): expected a readable PNG, JPEG or TIFF",
+                           e.what()));
   }
-  cv::utils::logging::setLogLevel(level);
-  if (decoded.empty() || decoded.dims != 2) fail(name, "the photo cannot be decoded (damaged or truncated file): expected a readable PNG, JPEG or TIFF");
+  if (decoded.empty()) fail(name, "the photo cannot be decoded (damaged or truncated file): expected a readable PNG, JPEG or TIFF");
 
   Image image;
   image.source = name;
@@ -71,13 +65,13 @@ Image decodePhoto(std::string_view bytes, const std::string& name) {
   }
   cv::Mat values;
   decoded.convertTo(values, CV_32F, scale);
-  if (values.channels() == 4) cv::cvtColor(values, values, cv::COLOR_BGRA2BGR);
+  if (values.channels() == 4) cv::cvtColor(values, values, cv::COLOR_RGBA2RGB);
   if (values.channels() == 2) {  // grey + alpha
     std::vector<cv::Mat> planes;
     cv::split(values, planes);
     values = planes[0];
   }
-  if (values.channels() == 3) cv::cvtColor(values, values, cv::COLOR_BGR2GRAY);
+  if (values.channels() == 3) cv::cvtColor(values, values, cv::COLOR_RGB2GRAY);
   image.grey.assign(values.begin<float>(), values.end<float>());
   return image;
 }

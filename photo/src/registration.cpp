@@ -199,13 +199,25 @@ Registration registerLateralPhoto(const Points& modelOutline, double bodyLengthM
     throwInputError({photo, 0, 0}, fmt::format("{}: the fish's outline on the photo has too few points to register the model to it", photo));
   const Points samples = resampleClosed(photoOutlineMm, o.spacingMm);
   const ClosestOnOutline closest(resampleClosed(modelOutline, 0.5 * o.spacingMm));
-  Fit proper, mirrored;
   const Points model = resampleClosed(modelOutline, o.spacingMm);
+  // The four starts are ranked on a quarter of the points; the best proper one is then fitted
+  // on all of them, from the same start (where the full fit ends depends on its start: the
+  // trimmed fit has more than one minimum), and so is the best mirrored one when it comes
+  // near (otherwise its RMS is the coarse fit's).
+  constexpr double kCoarseSpacing = 4.0;
+  constexpr double kMirroredMargin = 1.5;  // a mirrored coarse RMS within this factor of the proper one's is refined
+  const Points coarse = resampleClosed(photoOutlineMm, kCoarseSpacing * o.spacingMm);
+  const Points& ranked = coarse.size() >= 20 ? coarse : samples;
+  Fit coarseProper, coarseMirrored;
+  Eigen::Matrix3d properStart, mirroredStart;
   for (const auto& [start, isMirrored] : starts(samples, model, bodyLengthMm)) {
-    const Fit f = icp(samples, closest, start, o);
-    Fit& best = isMirrored ? mirrored : proper;
-    if (f.rmsMm < best.rmsMm) best = f;
+    const Fit f = icp(ranked, closest, start, o);
+    Fit& best = isMirrored ? coarseMirrored : coarseProper;
+    if (f.rmsMm < best.rmsMm) best = f, (isMirrored ? mirroredStart : properStart) = start;
   }
+  const Fit proper = icp(samples, closest, properStart, o);
+  const Fit mirrored =
+      coarseMirrored.rmsMm < kMirroredMargin * coarseProper.rmsMm ? icp(samples, closest, mirroredStart, o) : coarseMirrored;
   if (mirrored.rmsMm < proper.rmsMm)
     throwInputError({photo, 0, 0},
                     fmt::format("{}: the photo shows the other side of the fish (it is mirrored): the model's outline fits it "

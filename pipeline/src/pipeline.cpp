@@ -2,11 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
+#include <optional>
 
 #include "bodymodel/importers/digitizer.hpp"
 #include "bodymodel/importers/recipe_reader.hpp"
+#include "bodymodel/parallel.hpp"
 #include "bodymodel/photo/correction_figure.hpp"
 #include "bodymodel/photo/grid_calibration.hpp"
 #include "bodymodel/photo/parallax.hpp"
@@ -89,30 +93,53 @@ photo::WidthProfile outlineHeightOnTheGrid(const CurveSet& curves, const photo::
   return profile;
 }
 
-// correction.png: the photo with the model's lateral outline before and after the correction,
-// drawn where the camera sees it (back through the parallax when that was corrected).
-std::string correctionFigure(const photo::Image& image, const photo::GridCalibration& calibration, const photo::Silhouette& silhouette,
-                             const photo::Registration& registration, const CurveSet& curves, const PhotoCorrection& c,
-                             const std::optional<photo::WidthProfile>& profile, const photo::ParallaxOptions& parallax) {
-  CurveSet after = curves;
-  if (c.applied) applyCorrection(after, c.correction);
-  const Eigen::Matrix3d bodyToGrid = registration.gridToBody.inverse();
-  auto onPhoto = [&](const CurveSet& set) {
-    std::vector<Eigen::Vector2d> grid = transformed(bodyToGrid, lateralOutline(set));
-    return profile ? photo::applyParallax(grid, calibration, *profile, parallax) : grid;
-  };
-  return photo::renderCorrectionFigure(image, calibration, silhouette.outlinePx, onPhoto(curves), onPhoto(after)).png;
-}
+// The lateral photo's own stages, which need no curves (they run beside the reading of the
+// session and the curve stage): reading, the grid's calibration and the silhouette.
+struct LateralPhotoView {
+  photo::Image image;
+  photo::GridCalibration calibration;
+  photo::Silhouette silhouette;
+};
 
-// Calibration, silhouette, registration and the correction's measurement against the lateral photo.
-PhotoCorrection correctAgainstLateralPhoto(const std::filesystem::path& file, const Recipe& recipe, const CurveSet& curves,
-                                           Warnings& warnings) {
-  const std::string name = file.string();
-  const photo::Image image = photo::readPhoto(file);
+LateralPhotoView viewLateralPhoto(const std::filesystem::path& file, const Recipe& recipe) {
+  LateralPhotoView view;
+  view.image = photo::readPhoto(file);
   photo::GridCalibrationOptions calibrationOptions;
   calibrationOptions.gridMm = recipe.photos.gridMm;
-  const photo::GridCalibration calibration = photo::calibrateGrid(image, calibrationOptions);
-  const photo::Silhouette silhouette = photo::findSilhouette(image, calibration);
+  view.calibration = photo::calibrateGrid(view.image, calibrationOptions);
+  view.silhouette = photo::findSilhouette(view.image, view.calibration);
+  return view;
+}
+
+// What correction.png is drawn from: the photo with the model's lateral outline before and
+// after the correction, drawn where the camera sees it (back through the parallax when that was
+// corrected). It is drawn beside the sweep and the meshes.
+struct FigureInputs {
+  CurveSet curves;  // before the correction
+  PhotoCorrection correction;
+  photo::Registration registration;
+  std::optional<photo::WidthProfile> profile;
+  photo::ParallaxOptions parallax;
+};
+
+std::string correctionFigure(const LateralPhotoView& view, const FigureInputs& f) {
+  CurveSet after = f.curves;
+  if (f.correction.applied) applyCorrection(after, f.correction.correction);
+  const Eigen::Matrix3d bodyToGrid = f.registration.gridToBody.inverse();
+  auto onPhoto = [&](const CurveSet& set) {
+    std::vector<Eigen::Vector2d> grid = transformed(bodyToGrid, lateralOutline(set));
+    return f.profile ? photo::applyParallax(grid, view.calibration, *f.profile, f.parallax) : grid;
+  };
+  return photo::renderCorrectionFigure(view.image, view.calibration, view.silhouette.outlinePx, onPhoto(f.curves), onPhoto(after))
+      .png;
+}
+
+// Registration against the photo's silhouette and the correction's measurement; `figure` gets
+// what the before/after figure needs.
+PhotoCorrection correctAgainstLateralPhoto(const LateralPhotoView& view, const std::string& name, const Recipe& recipe,
+                                           const CurveSet& curves, Warnings& warnings, FigureInputs& figure) {
+  const photo::GridCalibration& calibration = view.calibration;
+  const photo::Silhouette& silhouette = view.silhouette;
   const double L = curves.bodyLengthMm;
   CorrectionOptions options;
   photo::RegistrationOptions registrationOptions;
@@ -153,7 +180,7 @@ PhotoCorrection correctAgainstLateralPhoto(const std::filesystem::path& file, co
   c.applied = recipe.photos.correct;
   c.correction = computeCorrection(curves, registration.outlineBody, options);
   for (const FairedCurve& s : curves.sections) c.table.push_back(c.correction.at(s.stationMm));
-  c.figurePng = correctionFigure(image, calibration, silhouette, registration, curves, c, profile, parallax);
+  figure = {curves, c, registration, profile, parallax};
   return c;
 }
 
@@ -162,18 +189,42 @@ PhotoCorrection correctAgainstLateralPhoto(const std::filesystem::path& file, co
 BodyModel build(const Recipe& recipe, const BuildOptions& options, ProgressSink* progress) {
   validate(recipe);
   requireNamedFilesExist(recipe);
+  // With a second thread, the photo's own stages run beside the session's reading and the
+  // curve stage, and the before/after figure beside the sweep and the meshes. (Declared before
+  // the futures, which wait for their tasks when they go: the tasks use them.)
+  const std::launch launch = resolveThreads(options.threads) > 1 ? std::launch::async : std::launch::deferred;
+  std::optional<LateralPhotoView> view;
+  FigureInputs figureInputs;
+  double figureMs = 0.0;
+  std::future<LateralPhotoView> viewTask;
+  std::future<std::string> figureTask;
+  BuildOptions withPhoto = options;
+  if (recipe.photos.lateral && !withPhoto.correctCurves) {
+    viewTask = std::async(launch, [&recipe] { return viewLateralPhoto(*recipe.photos.lateral, recipe); });
+    withPhoto.correctCurves = [&](const CurveSet& curves, Warnings& warnings) {
+      view = viewTask.get();
+      PhotoCorrection c = correctAgainstLateralPhoto(*view, recipe.photos.lateral->string(), recipe, curves, warnings, figureInputs);
+      figureTask = std::async(launch, [&] {
+        const auto begin = std::chrono::steady_clock::now();
+        std::string png = correctionFigure(*view, figureInputs);
+        figureMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+        return png;
+      });
+      return c;
+    };
+  }
   if (progress) progress->stageStarted("read");
   const auto start = std::chrono::steady_clock::now();
   DigitizedSession session = readSession(recipe.input);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (progress) progress->stageFinished("read", ms);
-  BuildOptions withPhoto = options;
-  if (recipe.photos.lateral && !withPhoto.correctCurves)
-    withPhoto.correctCurves = [&recipe](const CurveSet& curves, Warnings& warnings) {
-      return correctAgainstLateralPhoto(*recipe.photos.lateral, recipe, curves, warnings);
-    };
   BodyModel model = buildBodyModel(std::move(session), recipe, withPhoto, progress);
   model.timings.insert(model.timings.begin(), {"read", ms});
+  if (figureTask.valid() && model.correction) {
+    model.correction->figurePng = figureTask.get();
+    const auto after = std::find_if(model.timings.begin(), model.timings.end(), [](const StageTiming& t) { return t.stage == "correction"; });
+    model.timings.insert(after == model.timings.end() ? after : after + 1, {"correction figure", figureMs});
+  }
   return model;
 }
 

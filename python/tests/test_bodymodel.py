@@ -200,7 +200,7 @@ class SampleFigures(unittest.TestCase):
 
     def test_timings_and_warnings(self):
         t = self.m.timings
-        self.assertEqual(list(t)[:4], ["read", "curves", "correction", "sweep"])  # the sample has a lateral photo
+        self.assertEqual(list(t)[:5], ["read", "curves", "correction", "correction figure", "sweep"])  # the sample has a lateral photo
         self.assertTrue(all(ms >= 0 for ms in t.values()))
         self.assertIsInstance(self.m.warnings, list)
         self.assertTrue(all(isinstance(w, str) for w in self.m.warnings))

@@ -1,11 +1,13 @@
-// Checks that a program linking bodymodel::photo does not load OpenCV's imgcodecs at start,
-// and loads it when it reads a photo: prints both and exits 0 only when that holds.
+// Checks that a program linking bodymodel::photo never loads OpenCV's imgcodecs (and its ~140
+// libraries), at start or when it reads and writes photos: the codecs are libpng, libjpeg and
+// libtiff. Prints what it saw and exits 0 only when that holds.
 // Usage: photo_reader_probe PHOTO
 #include <cstdio>
 #include <fstream>
 #include <string>
 
 #include "bodymodel/error.hpp"
+#include "bodymodel/photo/codecs.hpp"
 #include "bodymodel/photo/read_photo.hpp"
 
 namespace {
@@ -26,11 +28,16 @@ int main(int argc, char** argv) {
   try {
     const bodymodel::photo::Image image = bodymodel::photo::readPhoto(argv[1]);
     std::printf("read %d x %d\n", image.width, image.height);
+    const cv::Mat grey(image.height, image.width, CV_32F, const_cast<float*>(image.grey.data()));
+    cv::Mat bytes;
+    grey.convertTo(bytes, CV_8U, 255.0);
+    std::printf("wrote %zu PNG bytes, %zu JPEG bytes\n", bodymodel::photo::encodePng(bytes).size(),
+                bodymodel::photo::encodeJpeg(bytes, 85).size());
   } catch (const bodymodel::Error& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
   }
   const bool afterReading = imgcodecsLoaded();
-  std::printf("imgcodecs loaded at start: %s; after reading: %s\n", atStart ? "yes" : "no", afterReading ? "yes" : "no");
-  return !atStart && afterReading ? 0 : 1;
+  std::printf("imgcodecs loaded at start: %s; after reading and writing: %s\n", atStart ? "yes" : "no", afterReading ? "yes" : "no");
+  return !atStart && !afterReading ? 0 : 1;
 }

@@ -1,7 +1,6 @@
 #pragma once
-// Reads a reference photo: PNG, JPEG or TIFF, 8 or 16 bit, grey or colour, with OpenCV's
-// imgcodecs, which is not linked but opened on the first read (its ~140 libraries would
-// otherwise be loaded at every start of a program that links this library).
+// Reads a reference photo: PNG, JPEG or TIFF, 8 or 16 bit (or 32-bit float TIFF), grey or
+// colour, with libpng, libjpeg-turbo and libtiff (bodymodel/photo/codecs.hpp).
 #include <filesystem>
 #include <string_view>
 
@@ -11,7 +10,7 @@ namespace bodymodel::photo {
 
 // Throws an Input error naming the file when it is missing or unreadable, is no PNG, JPEG or
 // TIFF, or is truncated (a PNG without its IEND chunk, a JPEG without its end marker, a TIFF
-// its decoder cannot finish); an Internal error when imgcodecs cannot be opened.
+// its decoder cannot finish), or is larger than 100 megapixels.
 Image readPhoto(const std::filesystem::path& path);
 
 // The same from the file's bytes; `name` is used in messages.
