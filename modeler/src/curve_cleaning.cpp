@@ -66,8 +66,9 @@ CurveFit fitPoints(const std::vector<DigitizedPoint>& points, bool closed, std::
 }
 }  // namespace
 
-void removeStylusSlips(DigitizedCurve& curve, const SlipOptions& o, bool closed, Warnings& warnings) {
+std::vector<RemovedSlip> removeStylusSlips(DigitizedCurve& curve, const SlipOptions& o, bool closed, Warnings& warnings) {
   auto& pts = curve.points;
+  std::vector<RemovedSlip> slips;
   constexpr std::size_t kCandidates = 3;  // leave-one-out fits per round, largest residuals first
   const double candidateMm = std::min(o.slipDistanceMm, 4.0 * o.digitizerMm);
   // At most one point in four: more than that is a curve, not slips.
@@ -100,9 +101,11 @@ void removeStylusSlips(DigitizedCurve& curve, const SlipOptions& o, bool closed,
     if (slip == n) break;
     warnings.push_back({pts[slip].source, fmt::format("stylus slip in {} removed: point lies {:.2f} mm off the curve through the "
                                                       "other points", curveLabel(curve), worst)});
+    slips.push_back({pts[slip], worst});
     pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(slip));
     ++removed;
   }
+  return slips;
 }
 
 double polylineLength(const std::vector<DigitizedPoint>& points, bool closed) {

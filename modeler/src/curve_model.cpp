@@ -8,6 +8,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <cctype>
 #include <cmath>
@@ -239,14 +240,27 @@ void traceGap(const FairedCurve& section, RailContact& c) {
 }
 
 // The section's trace must pass within the rail-contact distance (plus half its point spacing
-// there) of both rail crossings.
-void checkTraceMeetsRails(FairedCurve& s, const CurveModelOptions& o) {
+// there) of both rail crossings. A point removed as a stylus slip that, but for its slip, would
+// lie nearer the crossing than the trace does is named: it may have been the section's point on
+// the rail.
+void checkTraceMeetsRails(FairedCurve& s, const std::vector<RemovedSlip>& slips, const Eigen::Isometry3d& digitizerToBody,
+                          const CurveModelOptions& o) {
   for (const auto& [c, railName] : {std::pair{&s.dorsal, "dorsal"}, std::pair{&s.ventral, "ventral"}}) {
     traceGap(s, *c);
-    if (c->traceGapMm > o.railContactMm + 0.5 * c->spacingMm)
-      throwInputError(s.source, fmt::format("section '{}' passes {:.2f} mm from the {} rail; expected its points to meet the rail "
-                                            "within {:.2f} mm (plus half the {:.2f} mm point spacing there)",
-                                            s.name, c->traceGapMm, railName, o.railContactMm, c->spacingMm));
+    if (c->traceGapMm <= o.railContactMm + 0.5 * c->spacingMm) continue;
+    std::string slipNote;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const RemovedSlip& slip : slips) {
+      const double d = (digitizerToBody * slip.point.position - c->point).norm();
+      if (d - slip.offMm < c->traceGapMm && d < nearest)
+        nearest = d, slipNote = fmt::format("; the point at {}, removed as a stylus slip ({:.2f} mm off the curve through the others), "
+                                            "lay {:.2f} mm from that rail: if it was no slip, the section meets the rail there "
+                                            "(digitize that point again)",
+                                            slip.point.source.str(), slip.offMm, d);
+    }
+    throwInputError(s.source, fmt::format("section '{}' passes {:.2f} mm from the {} rail; expected its points to meet the rail "
+                                          "within {:.2f} mm (plus half the {:.2f} mm point spacing there){}",
+                                          s.name, c->traceGapMm, railName, o.railContactMm, c->spacingMm, slipNote));
   }
 }
 
@@ -502,8 +516,9 @@ bool onARail(const Point3& p, const CurveSet& rails, const RailSampling& samplin
 FairedCurve placeSection(const ClassifiedCurve& classified, const CurveSet& rails, const RailSampling& sampling,
                          const CurveModelOptions& o, Warnings& warnings) {
   ClassifiedCurve section = classified;
-  removeStylusSlips(section.curve, {o.slipDistanceMm, o.digitizerToleranceMm, [&](const Point3& p) { return onARail(p, rails, sampling, o); }},
-                    true, warnings);
+  const std::vector<RemovedSlip> slips = removeStylusSlips(
+      section.curve, {o.slipDistanceMm, o.digitizerToleranceMm, [&](const Point3& p) { return onARail(p, rails, sampling, o); }}, true,
+      warnings);
   if (section.curve.points.size() < o.minSectionPoints)
     throwInputError(section.curve.source, fmt::format("section '{}' has {} points once its stylus slips are removed; expected at least {} "
                                                       "points around a cross-section", section.curve.name, section.curve.points.size(),
@@ -511,7 +526,7 @@ FairedCurve placeSection(const ClassifiedCurve& classified, const CurveSet& rail
   FairedCurve s = fairCurve(section, rails.digitizerToBody, o);
   s.dorsal = railContact(s, sampling.dorsal);
   s.ventral = railContact(s, sampling.ventral);
-  checkTraceMeetsRails(s, o);
+  checkTraceMeetsRails(s, slips, rails.digitizerToBody, o);
   // Refit through the rail crossings so that the curve network intersects, as a sweep
   // needs; a faired curve alone cuts the corner at a sharp keel or across the closure gap.
   for (int round = 0; round < 2; ++round) {

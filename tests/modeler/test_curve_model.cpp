@@ -299,3 +299,23 @@ TEST(CurveModel, SectionNumbersOutvoteTheHeightProfileForTheSnout) {
   EXPECT_TRUE(warned);
   for (const auto& w : asNamed.warnings) EXPECT_EQ(w.message.find("section numbers start"), std::string::npos) << w.str();
 }
+
+// A keel-shaped section whose only point on the dorsal rail slipped 4 mm off it: the slip is
+// removed, and then the trace misses the rail; the error names the removed point's line too.
+TEST(CurveModelBadInput, ASectionThatMissesTheRailOnceItsSlipIsRemovedNamesTheSlip) {
+  DigitizedSession s = makeSpindleSession();
+  DigitizedCurve& section = s.curves[5];  // 'section 4', 24 points from a = 0 (on the dorsal rail)
+  ASSERT_EQ(section.name, "section 4");
+  for (auto& p : section.points) p.position.y() *= 0.2;  // narrow: a sharp keel at the back
+  const std::size_t slipLine = section.points[0].source.line;
+  section.points[0].position.z() += 4.0;  // the one point on the rail, slipped up off it
+  // Its neighbours within 45° on either side are missing: the trace cuts the keel 2.9 mm low.
+  section.points.erase(section.points.end() - 2, section.points.end());
+  section.points.erase(section.points.begin() + 1, section.points.begin() + 3);
+  const std::string e = errorOf(s);
+  EXPECT_NE(e.find("section 'section 4' passes"), std::string::npos) << e;
+  EXPECT_NE(e.find("from the dorsal rail"), std::string::npos) << e;
+  EXPECT_NE(e.find("the point at synthetic.txt:" + std::to_string(slipLine) + ", removed as a stylus slip ("), std::string::npos) << e;
+  EXPECT_NE(e.find("lay 4.00 mm from that rail"), std::string::npos) << e;
+  EXPECT_NE(e.find("digitize that point again"), std::string::npos) << e;
+}

@@ -25,7 +25,12 @@ struct SlipOptions {
 // against the chord of two neighbours it sees a 3 mm slip at 4 mm point spacing, and a real
 // feature that several points trace is not one point off the others' curve. Open curves keep
 // their ends. Each removal is a warning at the point's file:line with its distance.
-void removeStylusSlips(DigitizedCurve& curve, const SlipOptions& options, bool closed, Warnings& warnings);
+// Returns the removed points, each with its distance off the curve through the others.
+struct RemovedSlip {
+  DigitizedPoint point;
+  double offMm = 0.0;
+};
+std::vector<RemovedSlip> removeStylusSlips(DigitizedCurve& curve, const SlipOptions& options, bool closed, Warnings& warnings);
 
 double polylineLength(const std::vector<DigitizedPoint>& points, bool closed);
 
