@@ -62,9 +62,10 @@ ClassifiedCurve classifyCurve(const DigitizedCurve& original, const CurveModelOp
   removeDuplicatePoints(c, o.duplicateDistanceMm, w.closed, warnings);
   if (c.points.size() < 2)
     throwInputError(c.source, fmt::format("curve '{}' is made only of repeated points; expected a traced curve", c.name));
-  // A section's slips are looked for once the rails are faired: its points on a rail are then
-  // kept, however sharply they stand out (a keel traced along a rail).
-  if (!w.closed) removeStylusSlips(c, {o.slipDistanceMm, o.digitizerToleranceMm, {}}, false, warnings);
+  // Slips are looked for once the roles are known: a rail's with the other rail (the two as one
+  // outline, so that a corner next to a rail's end has neighbours beyond it), a section's once
+  // the rails are faired (its points on a rail are kept, however sharply they stand out: a keel
+  // traced along a rail).
   if (c.role == CurveRole::Unknown) {
     c.role = w.closed ? CurveRole::Section : CurveRole::Rail;
     w.roleByShape = true;
@@ -573,6 +574,8 @@ CurveSet buildCurveSet(const DigitizedSession& session, const CurveModelOptions&
   ClassifiedCurves classified = classifyCurves(session, o, set.warnings);
   std::vector<ClassifiedCurve>& curves = classified.curves;
   const RailChoice rails = pickRails(curves, o, classified.firstSource, set.warnings);
+  removeRailSlips(curves[rails.dorsal].curve, curves[rails.ventral].curve, {o.slipDistanceMm, o.digitizerToleranceMm, {}},
+                  2.0 * o.railContactMm, set.warnings);
   std::vector<const ClassifiedCurve*> sectionCurves;
   for (std::size_t k : rails.sections) sectionCurves.push_back(&curves[k]);
   const BodyFrameFit frame = orientRails(curves[rails.dorsal], curves[rails.ventral], sectionCurves, o, classified.firstSource, set.warnings);

@@ -6,7 +6,8 @@
 //
 // BODYMODEL_PROPERTY_SESSIONS sets the sessions per body (default 10; the CTest label
 // `property` runs 50). BODYMODEL_PROPERTY_KEEP=1 keeps the session folders (their paths are
-// printed) to look at a failure with `bodymodel check`.
+// printed) to look at a failure with `bodymodel check`; BODYMODEL_PROPERTY_VERBOSE=1 prints every
+// built session's figures and where its worst point is.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -96,6 +97,23 @@ Mesh toModelFrame(Mesh truth, const OperatorSession& s, const BodyModel& model) 
   return truth;
 }
 
+// RMS of the built mesh's vertices to the truth in each tenth of the body length, for a look at
+// where a session misses.
+std::string rmsByTenths(const Mesh& built, const Mesh& truth) {
+  const test_support::MeshDistance distance(truth);
+  double lo = built.vertices[0].x(), hi = lo;
+  for (const auto& v : built.vertices) lo = std::min(lo, v.x()), hi = std::max(hi, v.x());
+  std::vector<double> sum(10, 0.0), count(10, 0.0);
+  for (const auto& v : built.vertices) {
+    const int bin = std::clamp(static_cast<int>(10.0 * (v.x() - lo) / (hi - lo)), 0, 9);
+    const double d = distance(v);
+    sum[bin] += d * d, count[bin] += 1;
+  }
+  std::string out = "; RMS by tenths:";
+  for (int b = 0; b < 10; ++b) out += " " + std::to_string(std::sqrt(sum[b] / std::max(1.0, count[b]))).substr(0, 5);
+  return out;
+}
+
 class OperatorSessions : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(OperatorSessions, EveryOperatorBuildsWithinTheFloorOrGetsAnInputError) {
@@ -123,6 +141,9 @@ TEST_P(OperatorSessions, EveryOperatorBuildsWithinTheFloorOrGetsAnInputError) {
       EXPECT_LE(f.rmsMm, body->rmsFloorMm) << body->name << " " << s.summary;
       EXPECT_LE(f.hausdorffMm, body->hausdorffFloorMm) << body->name << " " << s.summary << "; worst at x = " << f.worstAt.x()
                                                         << " mm, y = " << f.worstAt.y() << ", z = " << f.worstAt.z();
+      if (std::getenv("BODYMODEL_PROPERTY_VERBOSE"))
+        std::printf("%s %s: RMS %.3f mm, Hausdorff %.3f mm at (%.2f, %.2f, %.2f)%s\n", body->name.c_str(), s.summary.c_str(), f.rmsMm,
+                    f.hausdorffMm, f.worstAt.x(), f.worstAt.y(), f.worstAt.z(), rmsByTenths(model.print.mesh.mesh, toModelFrame(body->mesh, s, model)).c_str());
       if (f.rmsMm > worstRms) worstRms = f.rmsMm, worstRmsSession = s.summary;
       if (f.hausdorffMm > worstHausdorff) worstHausdorff = f.hausdorffMm, worstHausdorffSession = s.summary;
       ++built;
