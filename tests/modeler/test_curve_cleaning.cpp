@@ -97,3 +97,58 @@ TEST(StylusSlips, AFourMillimetreSlipAtThreeMillimetreSpacingIsFound) {
   EXPECT_NE(warnings[0].message.find("4.0"), std::string::npos) << warnings[0].message;
   EXPECT_EQ(ring.points.size(), static_cast<std::size_t>(n - 1));
 }
+
+namespace {
+
+// Rails of a body whose tail ends in a vertical edge 9.6 mm tall (the real archerfish's, its
+// caudal fin cut off): the dorsal rail comes down the edge to the tip near its bottom, the
+// ventral one goes up the rest. Points every `spacing` mm; the corners at the top and bottom
+// of the edge are single points that stand 2-3 mm off the curve through the others.
+std::pair<DigitizedCurve, DigitizedCurve> bladeTailRails(double spacing, std::uint64_t seed) {
+  SimRandom noise(seed);
+  auto trace = [&](const std::vector<Point3>& corners, const std::string& name, std::size_t firstLine) {
+    DigitizedCurve c;
+    c.name = name;
+    c.role = roleFromName(name);
+    std::size_t line = firstLine;
+    for (std::size_t k = 0; k + 1 < corners.size(); ++k) {
+      const Point3 a = corners[k], b = corners[k + 1];
+      const int steps = std::max(1, static_cast<int>(std::lround((b - a).norm() / spacing)));
+      for (int s = 0; s < steps; ++s) {
+        const Point3 p = a + (b - a) * (double(s) / steps) + 0.1 * Point3(noise.normal(), noise.normal(), noise.normal());
+        c.points.push_back({p, Point3::Zero(), {"blade.txt", line++, 0}});
+      }
+    }
+    c.points.push_back({corners.back(), Point3::Zero(), {"blade.txt", line, 0}});
+    return c;
+  };
+  // snout at the origin; the edge at x = 68.6 from z = 8.1 (top corner) down to z = -1.5
+  const DigitizedCurve dorsal = trace({{0, 0, 0}, {20, 0, 14}, {48, 0, 15}, {60, 0, 7.5}, {66, 0, 9.2}, {68.6, 0, 0}}, "dorsal rail", 2);
+  const DigitizedCurve ventral = trace({{0, 0, 0}, {20, 0, -11}, {48, 0, -13}, {60, 0, -3.5}, {67.5, 0, -3.4}, {68.6, 0, 0}}, "ventral rail", 200);
+  return {dorsal, ventral};
+}
+
+}  // namespace
+
+TEST(StylusSlips, TheCornersOfABladeTailAreKeptAndASlipBesideThemIsFound) {
+  for (double spacing : {2.0, 3.0, 3.5, 4.0}) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      auto [dorsal, ventral] = bladeTailRails(spacing, seed);
+      const std::size_t dorsalCount = dorsal.points.size(), ventralCount = ventral.points.size();
+      Warnings warnings;
+      removeRailSlips(dorsal, ventral, {}, 2.0, warnings);
+      EXPECT_TRUE(warnings.empty()) << spacing << " mm, seed " << seed << ": " << warnings.front().str();
+      EXPECT_EQ(dorsal.points.size(), dorsalCount);
+      EXPECT_EQ(ventral.points.size(), ventralCount);
+      // A slip off the rails' plane (down the flank) beside the tail's bottom corner is a slip.
+      auto [d2, v2] = bladeTailRails(spacing, seed);
+      DigitizedPoint& slipped = v2.points[v2.points.size() - 3];
+      slipped.position.y() += 3.0 + 0.5 * static_cast<double>(seed);
+      const std::size_t slipLine = slipped.source.line;
+      Warnings found;
+      removeRailSlips(d2, v2, {}, 2.0, found);
+      ASSERT_EQ(found.size(), 1u) << spacing << " mm, seed " << seed;
+      EXPECT_EQ(found[0].where.line, slipLine);
+    }
+  }
+}
