@@ -178,9 +178,12 @@ INSTANTIATE_TEST_SUITE_P(Bodies, OperatorSessions,
                          ::testing::Values("albifrons", "eel", "stout", "Sardine", "Cod", "AtlanticMackerel_26.94cm"), testName);
 
 // Bodies that do not yet build within their floor in every session (disabled in the default
-// suite; the `property` label runs them). The archerfish: a point in the mouth cleft of the
-// rail's snout end is taken for a slip, the head before the first section lies up to 2.8 mm
-// off, and a few sections' faired keels miss the rail. The deep or wide-tailed outline bodies:
+// suite; the `property` label runs them). The archerfish (its tail's corners are no longer taken
+// for slips): of 50 sessions 42 build and 8 end in a section error at its file:line; 6 of the 42
+// lie 0.302-0.321 mm RMS from the truth, over the 0.3 mm floor (worst Hausdorff 1.42 mm, within
+// 1.5 mm). Behind a last section at 45-53 mm the sweep carries that section's width-to-height
+// ratio (about 0.2) to the tail, which narrows to a blade 0.3 mm wide; one session with 8
+// sections misses at the head as well. The deep or wide-tailed outline bodies:
 // with 8–13 sections the shape between sections and behind the last one misses, in 9–19 of
 // 50 sessions, by up to 0.26 % (RMS) and 1.45 % (Hausdorff) of the length, over the 0.1 % and
 // 0.5 % floors.
