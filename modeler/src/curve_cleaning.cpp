@@ -150,9 +150,6 @@ void warnSlip(const DigitizedCurve& curve, const DigitizedPoint& p, double offMm
                                             "other points", curveLabel(curve), offMm)});
 }
 
-}  // namespace
-
-namespace {
 void removeSlips(DigitizedCurve& curve, const SlipOptions& o, bool closed, const std::vector<Point3>& before,
                  const std::vector<Point3>& after, Warnings& warnings) {
   std::vector<DigitizedPoint> pts = curve.points;

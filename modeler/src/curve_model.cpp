@@ -62,9 +62,9 @@ ClassifiedCurve classifyCurve(const DigitizedCurve& original, const CurveModelOp
   removeDuplicatePoints(c, o.duplicateDistanceMm, w.closed, warnings);
   if (c.points.size() < 2)
     throwInputError(c.source, fmt::format("curve '{}' is made only of repeated points; expected a traced curve", c.name));
-  // Slips are looked for once the roles are known: a rail's with the other rail (the two as one
-  // outline, so that a corner next to a rail's end has neighbours beyond it), a section's once
-  // the rails are faired (its points on a rail are kept, however sharply they stand out: a keel
+  // Slips are looked for once the roles are known: a rail's once both rails are picked (a corner
+  // next to a rail's end is judged with the other rail's points beyond it), a section's once the
+  // rails are faired (its points on a rail are kept, however sharply they stand out: a keel
   // traced along a rail).
   if (c.role == CurveRole::Unknown) {
     c.role = w.closed ? CurveRole::Section : CurveRole::Rail;
