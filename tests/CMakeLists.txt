@@ -36,6 +36,8 @@ bodymodel_add_suite(test_tracking tracking bodymodel::tracking bodymodel::pipeli
 bodymodel_add_suite(test_simulate simulate bodymodel::simulate opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)
 # Reading, calibrating and segmenting the simulator's photos.
 bodymodel_add_suite(test_photo photo bodymodel::photo bodymodel::simulate opencv_core opencv_imgproc opencv_imgcodecs fmt::fmt TIFF::TIFF ZLIB::ZLIB)
+# Style: no function in modeler/src over 80 lines (a brace counter, scripts/function-lengths).
+add_test(NAME Style.NoModelerFunctionIsLongerThan80Lines COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/function-lengths --limit 80)
 # A program that links bodymodel::photo never loads imgcodecs, not even to read and write photos.
 add_executable(photo_reader_probe probes/photo_reader_probe.cpp)
 target_link_libraries(photo_reader_probe PRIVATE bodymodel::photo bodymodel_warnings)
