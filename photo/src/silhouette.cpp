@@ -88,9 +88,18 @@ cv::Mat fishRegion(const Image& image, const cv::Mat& normalized, const Silhouet
   return fish;
 }
 
-// The outline; with `lineDistance` (distanceToGridLines), points whose edge lies on a grid
-// line are left out: there the line, not the fish, may make the grey level's step.
-Silhouette outline(const Image& image, const cv::Mat& lineDistance, const SilhouetteOptions& o) {
+double enclosedArea(const std::vector<Eigen::Vector2d>& outline) {
+  double area = 0.0;
+  for (std::size_t i = 0; i < outline.size(); ++i) {
+    const auto& a = outline[i];
+    const auto& b = outline[(i + 1) % outline.size()];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5 * std::abs(area);
+}
+
+// The outline, every boundary point moved to its sub-pixel edge where the step is clear.
+Silhouette outline(const Image& image, const SilhouetteOptions& o) {
   if (!(o.darkLevel > 0.0 && o.darkLevel < 1.0) || !(o.maxLineWidthPx >= 1.0) || !(o.minAreaFraction > 0.0) ||
       !(o.secondBlobRatio > 0.0) || !(o.searchPx >= 5.0))
     throwInputError({image.source, 0, 0}, "silhouette options out of range");
@@ -145,24 +154,10 @@ Silhouette outline(const Image& image, const cv::Mat& lineDistance, const Silhou
         }
       }
     }
-    if (!lineDistance.empty()) {
-      const int ex = std::clamp(static_cast<int>(std::lround(edge.x())), 0, fish.cols - 1);
-      const int ey = std::clamp(static_cast<int>(std::lround(edge.y())), 0, fish.rows - 1);
-      if (lineDistance.at<float>(ey, ex) <= 0.5 * o.maxLineWidthPx) {
-        ++s.onGridLines;
-        continue;
-      }
-    }
     s.outlinePx.push_back(edge);
   }
   s.refinedPercent = n ? static_cast<int>(std::lround(100.0 * refined / n)) : 0;
-  double area = 0.0;
-  for (std::size_t i = 0; i < s.outlinePx.size(); ++i) {
-    const auto& a = s.outlinePx[i];
-    const auto& b = s.outlinePx[(i + 1) % s.outlinePx.size()];
-    area += a.x() * b.y() - b.x() * a.y();
-  }
-  s.areaPx = 0.5 * std::abs(area);
+  s.areaPx = enclosedArea(s.outlinePx);
   return s;
 }
 
@@ -183,13 +178,33 @@ double silhouetteLengthMm(const Silhouette& s) {
   return hi - lo;
 }
 
-Silhouette findSilhouettePx(const Image& image, const SilhouetteOptions& options) { return outline(image, cv::Mat(), options); }
+Silhouette findSilhouettePx(const Image& image, const SilhouetteOptions& options) { return outline(image, options); }
 
-Silhouette findSilhouette(const Image& image, const GridCalibration& calibration, const SilhouetteOptions& options) {
-  Silhouette s = outline(image, distanceToGridLines(image, calibration), options);
+// Points whose edge lies on a grid line are left out: there the line, not the fish, may make
+// the grey level's step.
+Silhouette onTheGrid(Silhouette pixels, const Image& image, const GridCalibration& calibration, const SilhouetteOptions& o) {
+  const cv::Mat lineDistance = distanceToGridLines(image, calibration);
+  Silhouette s = std::move(pixels);
+  if (!lineDistance.empty()) {
+    std::vector<Eigen::Vector2d> kept;
+    kept.reserve(s.outlinePx.size());
+    for (const Eigen::Vector2d& edge : s.outlinePx) {
+      const int ex = std::clamp(static_cast<int>(std::lround(edge.x())), 0, lineDistance.cols - 1);
+      const int ey = std::clamp(static_cast<int>(std::lround(edge.y())), 0, lineDistance.rows - 1);
+      if (lineDistance.at<float>(ey, ex) <= 0.5 * o.maxLineWidthPx) ++s.onGridLines;
+      else kept.push_back(edge);
+    }
+    s.outlinePx = std::move(kept);
+    s.areaPx = enclosedArea(s.outlinePx);
+  }
+  s.outlineMm.clear();
   s.outlineMm.reserve(s.outlinePx.size());
   for (const auto& p : s.outlinePx) s.outlineMm.push_back(calibration.imageToGrid(p));
   return s;
+}
+
+Silhouette findSilhouette(const Image& image, const GridCalibration& calibration, const SilhouetteOptions& options) {
+  return onTheGrid(findSilhouettePx(image, options), image, calibration, options);
 }
 
 }  // namespace bodymodel::photo

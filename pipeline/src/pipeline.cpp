@@ -101,13 +101,21 @@ struct LateralPhotoView {
   photo::Silhouette silhouette;
 };
 
-LateralPhotoView viewLateralPhoto(const std::filesystem::path& file, const Recipe& recipe) {
+LateralPhotoView viewLateralPhoto(const std::filesystem::path& file, const Recipe& recipe, std::launch launch) {
   LateralPhotoView view;
   view.image = photo::readPhoto(file);
   photo::GridCalibrationOptions calibrationOptions;
   calibrationOptions.gridMm = recipe.photos.gridMm;
-  view.calibration = photo::calibrateGrid(view.image, calibrationOptions);
-  view.silhouette = photo::findSilhouette(view.image, view.calibration);
+  // The silhouette in pixels needs no grid: it is found beside the calibration, then the
+  // points on grid lines are left out and the rest mapped to mm (photo::findSilhouette's steps).
+  std::future<photo::Silhouette> pixels = std::async(launch, [&view] { return photo::findSilhouettePx(view.image); });
+  try {
+    view.calibration = photo::calibrateGrid(view.image, calibrationOptions);
+  } catch (...) {
+    pixels.wait();  // it uses `view`
+    throw;
+  }
+  view.silhouette = photo::onTheGrid(pixels.get(), view.image, view.calibration);
   return view;
 }
 
@@ -200,7 +208,7 @@ BodyModel build(const Recipe& recipe, const BuildOptions& options, ProgressSink*
   std::future<std::string> figureTask;
   BuildOptions withPhoto = options;
   if (recipe.photos.lateral && !withPhoto.correctCurves) {
-    viewTask = std::async(launch, [&recipe] { return viewLateralPhoto(*recipe.photos.lateral, recipe); });
+    viewTask = std::async(launch, [&recipe, launch] { return viewLateralPhoto(*recipe.photos.lateral, recipe, launch); });
     withPhoto.correctCurves = [&](const CurveSet& curves, Warnings& warnings) {
       view = viewTask.get();
       PhotoCorrection c = correctAgainstLateralPhoto(*view, recipe.photos.lateral->string(), recipe, curves, warnings, figureInputs);

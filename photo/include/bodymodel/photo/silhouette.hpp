@@ -47,6 +47,10 @@ struct Silhouette {
 Silhouette findSilhouette(const Image& image, const GridCalibration& calibration, const SilhouetteOptions& options = {});
 // The same in pixels only (outlineMm empty): for a photo without a grid.
 Silhouette findSilhouettePx(const Image& image, const SilhouetteOptions& options = {});
+// The second half of findSilhouette: the pixel outline with the points whose edge lies on a grid
+// line (where the calibration puts the lines) left out, and in grid-plane mm. findSilhouette is
+// findSilhouettePx then this, so the pixel outline can be found beside the calibration.
+Silhouette onTheGrid(Silhouette pixels, const Image& image, const GridCalibration& calibration, const SilhouetteOptions& options = {});
 
 // The fish's length on the photo: the outline's extent in mm along its principal axis (0 without
 // an outline in mm). For checkGridSpacing (grid_calibration.hpp).
