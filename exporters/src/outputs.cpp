@@ -262,6 +262,47 @@ json correctionJson(const BodyModel& m) {
           {"stations", stations}};
 }
 
+// The top photo's correction: corrections-dorsal.csv and correction-dorsal.png.
+void planDorsalCorrection(std::vector<PlannedOutput>& plan, const BodyModel& m) {
+  if (!m.dorsalCorrection) return;
+  const std::string text = dorsalCorrectionsCsv(m);
+  plan.push_back({"corrections-dorsal.csv",
+                  json{{"path", "corrections-dorsal.csv"}, {"kind", "corrections"}, {"format", "csv"},
+                       {"stations", m.dorsalCorrection->table.size()}},
+                  0.0, [text](const fs::path& file) { writeTextFile(file, text); },
+                  plainCheck([text](const fs::path& file) { detail::checkWrittenText(file, text); })});
+  if (m.dorsalCorrection->figurePng.empty()) return;
+  auto png = std::make_shared<const std::string>(m.dorsalCorrection->figurePng);
+  plan.push_back({"correction-dorsal.png",
+                  json{{"path", "correction-dorsal.png"}, {"kind", "correction-figure"}, {"format", "png"}, {"bytes", png->size()}},
+                  0.0, [png](const fs::path& file) { writeTextFile(file, *png); },
+                  plainCheck([png](const fs::path& file) { detail::checkWrittenText(file, *png); })});
+}
+
+json dorsalCorrectionJson(const BodyModel& m) {
+  const DorsalPhotoCorrection& c = *m.dorsalCorrection;
+  json stations = json::array();
+  for (std::size_t i = 0; i < c.table.size(); ++i) {
+    const WidthStation& s = c.table[i];
+    stations.push_back({{"section", m.curves.sections[i].name}, {"x_mm", s.xMm}, {"right_measured_mm", s.measuredRightMm},
+                        {"left_measured_mm", s.measuredLeftMm}, {"right_mm", s.rightMm}, {"left_mm", s.leftMm},
+                        {"midline_offset_mm", s.midlineOffsetMm}, {"width_scale", s.widthScale}, {"tilt_deg", s.tiltDeg},
+                        {"tolerance_mm", s.toleranceMm}, {"applied", c.applied && s.applied}});
+  }
+  return {{"photo", c.photo},
+          {"applied", c.applied && c.correction.any()},
+          {"registration", {{"scale", c.registrationScale}, {"rms_mm", c.registrationRmsMm}, {"mirrored_rms_mm", c.mirroredRmsMm},
+                            {"photo_length_mm", c.photoLengthMm}}},
+          {"uncertainty_mm", {{"photo", c.correction.photoToleranceMm}, {"calibration_rms", c.calibrationRmsMm},
+                              {"silhouette", c.silhouetteAccuracyMm}, {"comparison", c.correction.toleranceMm},
+                              {"tilt_rad", c.correction.tiltUncertainty}}},
+          {"max_move_mm", c.applied ? c.correction.maxMoveMm : 0.0},
+          {"max_tilt_deg", c.applied ? c.correction.maxTiltDeg : 0.0},
+          {"parallax", c.cameraHeightMm ? json{{"camera_height_mm", *c.cameraHeightMm}, {"lift_mm", c.liftMm}} : json(nullptr)},
+          {"figure", c.figurePng.empty() ? json(nullptr) : json("correction-dorsal.png")},
+          {"stations", stations}};
+}
+
 std::vector<PlannedOutput> plan(const BodyModel& m) {
   std::vector<PlannedOutput> p;
   planGrid(p, m, m.low, "low");
@@ -270,6 +311,7 @@ std::vector<PlannedOutput> plan(const BodyModel& m) {
   planSolid(p, m);
   planWarnings(p, m);
   planCorrection(p, m);
+  planDorsalCorrection(p, m);
   const std::string curves = curvesJson(m);
   p.push_back({"curves.json",
                json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
@@ -382,6 +424,22 @@ std::string correctionsCsv(const BodyModel& m) {
   return text;
 }
 
+std::string dorsalCorrectionsCsv(const BodyModel& m) {
+  if (!m.dorsalCorrection) return {};
+  const DorsalPhotoCorrection& c = *m.dorsalCorrection;
+  std::string text = "section,x_mm,right_measured_mm,left_measured_mm,right_mm,left_mm,midline_offset_mm,width_scale,tilt_deg,"
+                     "tolerance_mm,applied\n";
+  for (std::size_t i = 0; i < c.table.size(); ++i) {
+    const WidthStation& s = c.table[i];
+    std::string name;
+    for (char ch : m.curves.sections[i].name) name += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    text += fmt::format("\"{}\",{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.5f},{:.3f},{:.4f},{}\n", name, s.xMm, s.measuredRightMm,
+                        s.measuredLeftMm, s.rightMm, s.leftMm, s.midlineOffsetMm, s.widthScale, s.tiltDeg, s.toleranceMm,
+                        c.applied && s.applied ? "yes" : "no");
+  }
+  return text;
+}
+
 std::string curvesJson(const BodyModel& m) {
   json doc{{"body_length_mm", m.curves.bodyLengthMm}, {"curves", curveList(m.curves)}};
   putWarnings(doc, summariseWarnings(m.warnings), false);
@@ -412,6 +470,7 @@ std::string manifestText(const BodyModel& m, const std::vector<json>& entries, d
   manifest["outputs"] = outputs;
   manifest["quality"] = qualityJson(m);
   if (m.correction) manifest["correction"] = correctionJson(m);
+  if (m.dorsalCorrection) manifest["correction_dorsal"] = dorsalCorrectionJson(m);
   putWarnings(manifest, summariseWarnings(m.warnings), true);
   manifest["timings_ms"] = timings;
   return manifest.dump(2) + "\n";

@@ -72,6 +72,8 @@ ReportFolder readFolder(const fs::path& folder) {
   if (fs::exists(folder / "tracking.json")) f.tracking = tracking::readTrackingJson(folder / "tracking.json");
   f.correctionsCsv = readIfPresent(folder / "corrections.csv");
   f.correctionPng = readIfPresent(folder / "correction.png");
+  f.dorsalCorrectionsCsv = readIfPresent(folder / "corrections-dorsal.csv");
+  f.dorsalCorrectionPng = readIfPresent(folder / "correction-dorsal.png");
   return f;
 }
 
@@ -85,7 +87,7 @@ td, th { border: 1px solid #ddd; padding: 2px 6px; text-align: left; }
 table.pairs td:first-child { color: #555; }
 canvas#viewer { border: 1px solid #ddd; cursor: grab; width: 900px; height: 420px; }
 .missing { color: #a00; } nav a { margin-right: 0.8em; font-size: 0.9em; }
-img#fig-correction { max-width: 100%; border: 1px solid #ddd; }
+img#fig-correction, img#fig-correction-dorsal { max-width: 100%; border: 1px solid #ddd; }
 )CSS";
 
 }  // namespace

@@ -318,37 +318,57 @@ std::vector<std::string> csvCells(const std::string& line) {
 
 }  // namespace
 
+namespace {
+
+// A CSV file as an HTML table, its first line the header.
+std::string csvTable(const std::string& id, const std::string& text) {
+  std::string t = "<table id=\"" + id + "\">\n";
+  std::size_t start = 0;
+  bool header = true;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    if (line.empty() || line == "\r") continue;
+    std::string r = "<tr>";
+    for (const auto& cell : csvCells(line)) r += fmt::format("<{0}>{1}</{0}>", header ? "th" : "td", escaped(cell));
+    t += r + "</tr>\n";
+    header = false;
+  }
+  return t + "</table>\n";
+}
+
+std::string pairsTable(const json& c) {
+  std::string t = "<table class=\"pairs\">\n";
+  for (const auto& [key, value] : c.items())
+    if (!value.is_structured()) t += row({escaped(key), number(value)});
+  return t + "</table>\n";
+}
+
+}  // namespace
+
 std::string correctionSection(const ReportFolder& f) {
   std::string t = "<section id=\"correction\"><h2>Photo correction</h2>\n";
   const json& c = field(f.manifest, "correction");
-  if (!f.correctionsCsv && !f.correctionPng && !c.is_object()) return t + "<p id=\"no-correction\">No reference photo given.</p>\n</section>\n";
-  if (c.is_object()) {
-    t += "<table class=\"pairs\">\n";
-    for (const auto& [key, value] : c.items())
-      if (!value.is_structured()) t += row({escaped(key), number(value)});
-    t += "</table>\n";
-  }
+  const json& d = field(f.manifest, "correction_dorsal");
+  const bool dorsal = f.dorsalCorrectionsCsv || f.dorsalCorrectionPng || d.is_object();
+  if (!f.correctionsCsv && !f.correctionPng && !c.is_object() && !dorsal)
+    return t + "<p id=\"no-correction\">No reference photo given.</p>\n</section>\n";
+  if (c.is_object()) t += pairsTable(c);
   if (f.correctionPng)
     t += "<figure><img id=\"fig-correction\" alt=\"correction\" src=\"data:image/png;base64," + base64(*f.correctionPng) +
          "\"><figcaption>correction.png: the digitized outline against the photo's silhouette.</figcaption></figure>\n";
-  if (f.correctionsCsv) {
-    t += "<table id=\"corrections\">\n";
-    std::size_t start = 0;
-    bool header = true;
-    const std::string& text = *f.correctionsCsv;
-    while (start < text.size()) {
-      std::size_t end = text.find('\n', start);
-      if (end == std::string::npos) end = text.size();
-      const std::string line = text.substr(start, end - start);
-      start = end + 1;
-      if (line.empty() || line == "\r") continue;
-      std::string r = "<tr>";
-      for (const auto& cell : csvCells(line)) r += fmt::format("<{0}>{1}</{0}>", header ? "th" : "td", escaped(cell));
-      t += r + "</tr>\n";
-      header = false;
-    }
-    t += "</table>\n<p>corrections.csv: one row per station.</p>\n";
-  }
+  if (f.correctionsCsv) t += csvTable("corrections", *f.correctionsCsv) + "<p>corrections.csv: one row per station.</p>\n";
+  if (!dorsal) return t + "</section>\n";
+  t += "<h3 id=\"correction-dorsal\">Top photo: lateral bend and width</h3>\n";
+  if (d.is_object()) t += pairsTable(d);
+  if (f.dorsalCorrectionPng)
+    t += "<figure><img id=\"fig-correction-dorsal\" alt=\"correction against the top photo\" src=\"data:image/png;base64," +
+         base64(*f.dorsalCorrectionPng) +
+         "\"><figcaption>correction-dorsal.png: the model's top outline against the top photo's silhouette.</figcaption></figure>\n";
+  if (f.dorsalCorrectionsCsv)
+    t += csvTable("corrections-dorsal", *f.dorsalCorrectionsCsv) + "<p>corrections-dorsal.csv: one row per station.</p>\n";
   return t + "</section>\n";
 }
 

@@ -23,6 +23,8 @@ struct ReportFolder {
   std::optional<tracking::TrackingModel> tracking;
   std::optional<std::string> correctionsCsv;  // corrections.csv as read
   std::optional<std::string> correctionPng;   // correction.png's bytes
+  std::optional<std::string> dorsalCorrectionsCsv;  // corrections-dorsal.csv as read
+  std::optional<std::string> dorsalCorrectionPng;   // correction-dorsal.png's bytes
 };
 
 // Drawing scale shared by the figures: px per mm, from the body's length.

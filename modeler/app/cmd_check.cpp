@@ -80,6 +80,33 @@ void printCorrection(const BodyModel& m) {
   }
 }
 
+// The correction against the top photo: registration, uncertainty and the per-station table.
+void printDorsalCorrection(const BodyModel& m) {
+  if (!m.dorsalCorrection) return;
+  const DorsalPhotoCorrection& c = *m.dorsalCorrection;
+  fmt::print("\ncorrection against the top photo {}: registration scale {:.5f} (photo mm per model mm), outline RMS {:.3f} mm "
+             "(mirrored {:.3f} mm); photo {:.2f} mm long\n",
+             c.photo, c.registrationScale, c.registrationRmsMm, c.mirroredRmsMm, c.photoLengthMm);
+  fmt::print("uncertainty: photo {:.3f} mm (grid {:.3f} mm, silhouette {:.3f} mm), with the curves {:.3f} mm at the head, "
+             "tilt {:.5f} rad; {}\n",
+             c.correction.photoToleranceMm, c.calibrationRmsMm, c.silhouetteAccuracyMm, c.correction.toleranceMm,
+             c.correction.tiltUncertainty,
+             !c.applied ? "not applied (photos.correct = false)"
+                        : c.correction.any() ? fmt::format("applied, up to {:.3f} mm, sections turned up to {:.2f} deg",
+                                                           c.correction.maxMoveMm, c.correction.maxTiltDeg)
+                                             : std::string("none applied (every difference within its tolerance)"));
+  fmt::print("{:<16} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>6} {:>7} {:>7}\n", "section", "x", "right", "left", "right",
+             "left", "midline", "width", "tilt", "tol", "applied");
+  fmt::print("{:<16} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>6} {:>7} {:>7}\n", "", "mm", "meas. mm", "meas. mm", "mm", "mm",
+             "y mm", "scale", "deg", "mm", "");
+  for (std::size_t i = 0; i < c.table.size(); ++i) {
+    const WidthStation& s = c.table[i];
+    fmt::print("{:<16} {:>8.2f} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f} {:>8.4f} {:>6.2f} {:>7.3f} {:>7}\n",
+               m.curves.sections[i].name, s.xMm, s.measuredRightMm, s.measuredLeftMm, s.rightMm, s.leftMm, s.midlineOffsetMm,
+               s.widthScale, s.tiltDeg, s.toleranceMm, c.applied && s.applied ? "yes" : "no");
+  }
+}
+
 struct CheckArguments {
   InputArguments input;
   bool strict = false;
@@ -95,6 +122,7 @@ void runCheck(const CheckArguments& args) {
   terminal.reset();  // the status line is gone before the report
   printCurves(m);
   printCorrection(m);
+  printDorsalCorrection(m);
   printDeviation(m.surface);
   if (!m.warnings.empty()) {
     fmt::print("\n{} warning(s):\n", m.warnings.size());

@@ -1,6 +1,7 @@
 // `bodymodel simulate`: a simulated cast session of a known body, with its ground truth.
-// Writes session.txt, recipe.toml, truth.json, truth.obj and photo-lateral.png into -o DIR,
-// all or nothing (bodymodel::OutputFolder).
+// Writes session.txt, recipe.toml, truth.json, truth.obj and photo-lateral.png (with
+// --photo-dorsal also photo-dorsal.png, the fish seen from above) into -o DIR, all or nothing
+// (bodymodel::OutputFolder).
 #include <fmt/format.h>
 
 #include <fstream>
@@ -23,11 +24,14 @@
 namespace bodymodel::app {
 namespace {
 
+constexpr const char* kDorsalPhotoFile = "photo-dorsal.png";
+
 struct SimulateArgs {
   std::string output;
   SimulateOptions options;
   bool unlabelled = false;
   bool noPhoto = false;
+  bool dorsalPhoto = false;     // also the top photo, photo-dorsal.png (photos.dorsal in the recipe)
   double cameraHeightMm = 0.0;  // > 0: the photo taken from this height, with its parallax
   bool force = false;
 };
@@ -41,7 +45,7 @@ std::optional<std::vector<std::string>> earlierSimulation(const std::filesystem:
                           truth["format"].get<std::string>() == "bodymodel simulation truth";
   if (!simulation) return std::nullopt;
   const TruthFiles files;
-  return std::vector<std::string>{"session.txt", "recipe.toml", "truth.json", files.mesh, PhotoTruth{}.file};
+  return std::vector<std::string>{"session.txt", "recipe.toml", "truth.json", files.mesh, PhotoTruth{}.file, kDorsalPhotoFile};
 }
 
 std::string speciesName(const std::string& species) {
@@ -50,7 +54,7 @@ std::string speciesName(const std::string& species) {
   return "Apteronotus albifrons";
 }
 
-std::string recipeToml(const SimulateOptions& o, bool withPhoto, double cameraHeightMm) {
+std::string recipeToml(const SimulateOptions& o, bool withPhoto, bool withDorsalPhoto, double cameraHeightMm) {
   // Tolerance: the simulated digitizer accuracy (kept above the file's rounding when noise is 0).
   const double tolerance = std::max(o.noiseMm, 0.01);
   std::string text = fmt::format(
@@ -58,11 +62,50 @@ std::string recipeToml(const SimulateOptions& o, bool withPhoto, double cameraHe
       "\n[input]\nfiles = [\"session.txt\"]\nunits = \"{}\"             # mm | cm | in\n"
       "up = \"auto\"              # or a digitizer-frame axis like \"+z\"\n",
       speciesName(o.species), o.seed, o.units);
-  if (withPhoto) text += "\n[photos]\nlateral = \"photo-lateral.png\"\ngrid_mm = 10.0\n";
+  if (withPhoto) text += "\n[photos]\nlateral = \"photo-lateral.png\"\n";
+  if (withPhoto && withDorsalPhoto) text += fmt::format("dorsal = \"{}\"\n", kDorsalPhotoFile);
+  if (withPhoto) text += "grid_mm = 10.0\n";
   if (withPhoto && cameraHeightMm > 0.0) text += fmt::format("camera_height_mm = {}\n", cameraHeightMm);
   text += fmt::format("\n[tolerances]\ndigitizer_mm = {}\n", tolerance);
   text += "\n[outputs]\nlow = \"15x6\"\nhigh = \"70x22\"\n";
   return text;
+}
+
+// A photo of the undistorted fish (lateral: photo-lateral.png; dorsal: photo-dorsal.png, seen from
+// above) written into `dir`, and its truth.
+PhotoTruth writePhoto(const ParametricBody& body, const SimulatedCast& cast, PhotoView view, double cameraHeightMm,
+                      const std::filesystem::path& dir) {
+  PhotoRenderOptions photoOptions;
+  photoOptions.seed = cast.options.seed;
+  photoOptions.cameraHeightMm = cameraHeightMm;
+  fitGridToBody(photoOptions, cast.body);
+  const bool lateral = view == PhotoView::Lateral;
+  const LateralPhoto photo = lateral ? renderLateralPhoto(body, photoOptions) : renderDorsalPhoto(body, photoOptions);
+  PhotoTruth t;
+  if (!lateral) t.file = kDorsalPhotoFile;
+  t.view = view;
+  t.width = photo.width;
+  t.height = photo.height;
+  t.channels = photo.channels;
+  t.bitDepth = photo.bitDepth;
+  t.pxPerMm = photoOptions.pxPerMm;
+  t.gridMm = photoOptions.gridMm;
+  t.bodyToGrid = photo.bodyToGrid;
+  t.gridToPixel = photo.gridToPixel;
+  t.bodyToPixel = photo.bodyToPixel;
+  t.lens = photo.lens;
+  t.cameraHeightMm = photo.cameraHeightMm;
+  t.liftMm = photo.liftMm;
+  t.nadirGridMm = photo.nadirGridMm;
+  if (cameraHeightMm > 0.0) {  // the outline as the camera sees it, every few points (keeps truth.json small)
+    const std::size_t step = std::max<std::size_t>(1, photo.outlinePx.size() / 400);
+    for (std::size_t i = 0; i < photo.outlinePx.size(); i += step) t.outlinePx.push_back(photo.outlinePx[i]);
+  } else {
+    const std::vector<Eigen::Vector2d> outline = lateral ? body.lateralOutline(200) : body.dorsalOutline(200);  // enough for a check
+    for (const auto& p : outline) t.outlinePx.push_back(photo.bodyToImage(p));
+  }
+  writePng(photo, dir / t.file);
+  return t;
 }
 
 void runSimulate(const SimulateArgs& args) {
@@ -80,7 +123,7 @@ void runSimulate(const SimulateArgs& args) {
   text.decimals = options.units == "in" ? 4 : 3;
   text.labelled = options.labelled;
   writeMicroScribeText(cast.session, dir / "session.txt", text);
-  writeTextFile(dir / "recipe.toml", recipeToml(options, !args.noPhoto, args.cameraHeightMm));
+  writeTextFile(dir / "recipe.toml", recipeToml(options, !args.noPhoto, args.dorsalPhoto, args.cameraHeightMm));
 
   const ParametricBody body(cast.body);
   const TruthFiles files;
@@ -88,38 +131,12 @@ void runSimulate(const SimulateArgs& args) {
   meshOptions.specimen = speciesName(options.species) + " truth body (bodymodel simulate)";
   writeObj(body.mesh(files.meshLongitudinal, files.meshAround), dir / files.mesh, meshOptions);
 
-  std::optional<PhotoTruth> photoTruth;
+  std::optional<PhotoTruth> photoTruth, dorsalTruth;
   if (!args.noPhoto) {
-    PhotoRenderOptions photoOptions;
-    photoOptions.seed = options.seed;
-    photoOptions.cameraHeightMm = args.cameraHeightMm;
-    fitGridToBody(photoOptions, cast.body);
-    const LateralPhoto photo = renderLateralPhoto(body, photoOptions);
-    PhotoTruth t;
-    t.width = photo.width;
-    t.height = photo.height;
-    t.channels = photo.channels;
-    t.bitDepth = photo.bitDepth;
-    t.pxPerMm = photoOptions.pxPerMm;
-    t.gridMm = photoOptions.gridMm;
-    t.bodyToGrid = photo.bodyToGrid;
-    t.gridToPixel = photo.gridToPixel;
-    t.bodyToPixel = photo.bodyToPixel;
-    t.lens = photo.lens;
-    t.cameraHeightMm = photo.cameraHeightMm;
-    t.liftMm = photo.liftMm;
-    t.nadirGridMm = photo.nadirGridMm;
-    if (args.cameraHeightMm > 0.0) {  // the outline as the camera sees it, every few points (keeps truth.json small)
-      const std::size_t step = std::max<std::size_t>(1, photo.outlinePx.size() / 400);
-      for (std::size_t i = 0; i < photo.outlinePx.size(); i += step) t.outlinePx.push_back(photo.outlinePx[i]);
-    } else {
-      const std::vector<Eigen::Vector2d> outline = body.lateralOutline(200);  // enough for a check; keeps truth.json small
-      for (const auto& p : outline) t.outlinePx.push_back(photo.bodyToImage(p));
-    }
-    writePng(photo, dir / t.file);
-    photoTruth = t;
+    photoTruth = writePhoto(body, cast, PhotoView::Lateral, args.cameraHeightMm, dir);
+    if (args.dorsalPhoto) dorsalTruth = writePhoto(body, cast, PhotoView::Dorsal, args.cameraHeightMm, dir);
   }
-  writeTextFile(dir / "truth.json", simulationTruthJson(cast, files, photoTruth));
+  writeTextFile(dir / "truth.json", simulationTruthJson(cast, files, photoTruth, dorsalTruth));
   folder.commit("truth.json");
 }
 
@@ -142,9 +159,14 @@ void addSimulateCommand(CLI::App& app) {
   sub->add_option("--bend-mm", args->options.bendMm, "dorso-ventral trunk bend of the cast: tail tip moves this far (default 0)");
   sub->add_option("--lateral-bend-mm", args->options.lateralBendMm, "lateral trunk bend of the cast: tail tip moves this far to the fish's right (default 0)");
   sub->add_option("--distension", args->options.distension, "abdominal distension, fraction of body height (default 0)");
+  sub->add_option("--width-change", args->options.widthChange,
+                  "the cast's width changed over the trunk by this fraction at most, -0.3..0.3 (default 0)");
   sub->add_flag("--unlabelled", args->unlabelled, "no label lines: curves separated by blank lines only");
   sub->add_flag("--shuffle", args->options.shuffleCurves, "write the curves in a random (seeded) order");
   sub->add_flag("--no-photo", args->noPhoto, "do not render photo-lateral.png");
+  sub->add_flag("--photo-dorsal", args->dorsalPhoto,
+                "also render photo-dorsal.png, the undistorted fish seen from above (photos.dorsal in the recipe)")
+      ->excludes("--no-photo");
   sub->add_option("--camera-height", args->cameraHeightMm,
                   "photograph from this height above the grid, mm, with its parallax (the recipe says so); default: none")
       ->check(CLI::NonNegativeNumber);

@@ -15,7 +15,8 @@ namespace bodymodel {
 namespace {
 
 // The order stages are listed in, whatever order concurrent ones finish in.
-constexpr std::string_view kStageOrder[] = {"read",          "curves",        "correction",    "sweep",      "point deviation", "solid",
+constexpr std::string_view kStageOrder[] = {"read",          "curves",        "correction",    "dorsal correction", "sweep",
+                                            "point deviation", "solid",
                                             "low mesh",      "high mesh",     "print mesh", "validate low",
                                             "validate high", "validate print"};
 
@@ -188,8 +189,14 @@ BodyModel buildBodyModel(DigitizedSession session, const Recipe& recipe, const B
     m.warnings.push_back({{}, "the lateral photo is not used: the curves are swept as digitized (bodymodel::build runs the "
                               "correction against it; buildBodyModel alone does not read photos)"});
   }
-  if (recipe.photos.dorsal)
-    m.warnings.push_back({{}, "the dorsal photo is not used yet: the lateral bend and the width are not corrected"});
+  if (options.correctCurvesDorsal) {
+    m.dorsalCorrection = clock.run("dorsal correction", [&] { return options.correctCurvesDorsal(m.curves, m.warnings); });
+    m.dorsalCorrection->applied = recipe.photos.correct;
+    if (recipe.photos.correct) applyWidthCorrection(m.curves, m.dorsalCorrection->correction);
+  } else if (recipe.photos.dorsal) {
+    m.warnings.push_back({{}, "the dorsal photo is not used: the lateral bend and the width are not corrected (bodymodel::build "
+                              "runs the correction against it; buildBodyModel alone does not read photos)"});
+  }
   if (options.stopAfter != BuildStage::Curves) {
     SweepOptions sweepOptions = recipe.sweep;
     sweepOptions.threads = threads;

@@ -152,11 +152,13 @@ std::vector<std::pair<Eigen::Matrix3d, bool>> starts(const Points& photo, const 
   return out;
 }
 
+enum class View { Lateral, Dorsal };
+
 // Refines the placement (scale kept) on the head: rigid ICP of the photo's dorsal edge and
 // snout against the model's, from the snout to anchorEnd of the length (the belly is left out:
-// a distension starts in the head).
+// a distension starts in the head); on a top photo both edges of the head.
 Eigen::Matrix3d anchorOnHead(const Eigen::Matrix3d& gridToBody, const Points& photo, const Points& model,
-                             double bodyLengthMm, double anchorStart, double anchorEnd, const RegistrationOptions& o) {
+                             double bodyLengthMm, double anchorStart, double anchorEnd, View view, const RegistrationOptions& o) {
   const double xEnd = anchorEnd * bodyLengthMm, xSnout = anchorStart * bodyLengthMm;
   std::vector<double> stations;
   for (double x = 0.0; x <= xEnd + 5.0; x += 0.5) stations.push_back(x);
@@ -166,7 +168,9 @@ Eigen::Matrix3d anchorOnHead(const Eigen::Matrix3d& gridToBody, const Points& ph
     const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - edges.x.begin()), edges.x.size() - 1);
     return 0.5 * (edges.dorsalZ[i] + edges.ventralZ[i]);
   };
-  auto inHead = [&](const Eigen::Vector2d& p) { return p.x() <= xEnd && (p.x() <= xSnout || p.y() >= midline(p.x())); };
+  auto inHead = [&](const Eigen::Vector2d& p) {
+    return p.x() <= xEnd && (view == View::Dorsal || p.x() <= xSnout || p.y() >= midline(p.x()));
+  };
   Points head;
   for (const auto& p : model)
     if (inHead(p)) head.push_back(p);
@@ -191,10 +195,8 @@ Eigen::Matrix3d anchorOnHead(const Eigen::Matrix3d& gridToBody, const Points& ph
   return t;
 }
 
-}  // namespace
-
-Registration registerLateralPhoto(const Points& modelOutline, double bodyLengthMm, const Points& photoOutlineMm,
-                                  const std::string& photo, const RegistrationOptions& o) {
+Registration registerPhoto(const Points& modelOutline, double bodyLengthMm, const Points& photoOutlineMm, const std::string& photo,
+                           View view, const RegistrationOptions& o) {
   if (photoOutlineMm.size() < 20 || modelOutline.size() < 20 || !(bodyLengthMm > 0.0))
     throwInputError({photo, 0, 0}, fmt::format("{}: the fish's outline on the photo has too few points to register the model to it", photo));
   const Points samples = resampleClosed(photoOutlineMm, o.spacingMm);
@@ -206,14 +208,20 @@ Registration registerLateralPhoto(const Points& modelOutline, double bodyLengthM
     Fit& best = isMirrored ? mirrored : proper;
     if (f.rmsMm < best.rmsMm) best = f;
   }
-  if (mirrored.rmsMm < proper.rmsMm)
+  if (view == View::Dorsal && mirrored.rmsMm < o.mirrorMargin * proper.rmsMm)
+    throwInputError({photo, 0, 0},
+                    fmt::format("{}: the top photo shows the fish from below (it is mirrored): the model's dorsal outline fits "
+                                "it mirrored with {:.3f} mm RMS, as taken with {:.3f} mm; the top photo must show the fish from "
+                                "above, its right side up when the snout is on the left: flip the photo top to bottom",
+                                photo, mirrored.rmsMm, proper.rmsMm));
+  if (view == View::Lateral && mirrored.rmsMm < proper.rmsMm)
     throwInputError({photo, 0, 0},
                     fmt::format("{}: the photo shows the other side of the fish (it is mirrored): the model's outline fits it "
                                 "mirrored with {:.3f} mm RMS, as taken with {:.3f} mm; the lateral photo must show the fish's "
                                 "left side (its right side toward the grid): flip the photo left to right, or take the other one",
                                 photo, mirrored.rmsMm, proper.rmsMm));
   Registration r;
-  r.gridToBody = anchorOnHead(proper.gridToBody, samples, model, bodyLengthMm, o.anchorStartFraction, o.anchorEndFraction, o);
+  r.gridToBody = anchorOnHead(proper.gridToBody, samples, model, bodyLengthMm, o.anchorStartFraction, o.anchorEndFraction, view, o);
   r.scale = 1.0 / std::sqrt(std::abs(r.gridToBody.topLeftCorner<2, 2>().determinant()));
   r.rmsMm = proper.rmsMm;
   r.mirroredRmsMm = mirrored.rmsMm;
@@ -222,6 +230,18 @@ Registration registerLateralPhoto(const Points& modelOutline, double bodyLengthM
   for (const auto& p : r.outlineBody) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
   r.photoLengthMm = (hi - lo) * r.scale;
   return r;
+}
+
+}  // namespace
+
+Registration registerLateralPhoto(const Points& modelOutline, double bodyLengthMm, const Points& photoOutlineMm,
+                                  const std::string& photo, const RegistrationOptions& o) {
+  return registerPhoto(modelOutline, bodyLengthMm, photoOutlineMm, photo, View::Lateral, o);
+}
+
+Registration registerDorsalPhoto(const Points& modelOutline, double bodyLengthMm, const Points& photoOutlineMm,
+                                 const std::string& photo, const RegistrationOptions& o) {
+  return registerPhoto(modelOutline, bodyLengthMm, photoOutlineMm, photo, View::Dorsal, o);
 }
 
 }  // namespace bodymodel::photo

@@ -157,6 +157,133 @@ PhotoCorrection correctAgainstLateralPhoto(const std::filesystem::path& file, co
   return c;
 }
 
+// The height of the model's top outline above the grid along its body axis (registration placed
+// it): the fish rests on its belly, so its outline seen from above, its widest point at each x,
+// lies that point's height above the ventral edge over the grid.
+photo::WidthProfile topOutlineHeightOnTheGrid(const CurveSet& curves, const photo::Registration& registration) {
+  const Eigen::Matrix3d bodyToGrid = registration.gridToBody.inverse();
+  const double L = curves.bodyLengthMm, s = registration.scale;
+  const WidestHeights heights = widestPointHeights(curves);
+  photo::WidthProfile profile;
+  profile.snoutMm = transformed(bodyToGrid, Eigen::Vector2d(0.0, 0.0));
+  profile.tailMm = transformed(bodyToGrid, Eigen::Vector2d(L, 0.0));
+  for (std::size_t i = 0; i < heights.xMm.size(); ++i) {
+    profile.alongMm.push_back(heights.xMm[i] * s);
+    profile.halfWidthMm.push_back(heights.heightMm[i] * s);
+  }
+  return profile;
+}
+
+// The registration RMS of a top photo beyond which its outline is not the fish's top view (a
+// side photo given as the top one, another fish): a warning, the correction is not applied.
+constexpr double kTopOutlineMismatchMm = 1.5;
+constexpr double kNarrowTailFactor = 1.2;       // the tail narrower than this × the grid lines' opening is left out
+constexpr int kDorsalRegistrationPasses = 2;    // registrations against the corrected model
+constexpr double kNarrowTailMarginMm = 2.0;     // measured up to this far before the cut
+
+// Calibration, silhouette, registration and the correction's measurement against the top photo,
+// on the curves as the lateral correction left them.
+DorsalPhotoCorrection correctAgainstDorsalPhoto(const std::filesystem::path& file, const Recipe& recipe, const CurveSet& curves,
+                                                Warnings& warnings) {
+  const std::string name = file.string();
+  const photo::Image image = photo::readPhoto(file);
+  photo::GridCalibrationOptions calibrationOptions;
+  calibrationOptions.gridMm = recipe.photos.gridMm;
+  const photo::GridCalibration calibration = photo::calibrateGrid(image, calibrationOptions);
+  const photo::Silhouette silhouette = photo::findSilhouette(image, calibration);
+  const double L = curves.bodyLengthMm;
+  CorrectionOptions options;
+  photo::RegistrationOptions registrationOptions;
+  registrationOptions.anchorStartFraction = options.anchorStartFraction;
+  registrationOptions.anchorEndFraction = options.anchorEndFraction;
+  const SweepOptions& sweep = recipe.sweep;
+  // The silhouette loses a tail thinner than the grid lines' opening: the model's projection is
+  // registered without it (with its length), and the photo's length is measured the same way.
+  const double narrowMm = kNarrowTailFactor * photo::SilhouetteOptions{}.maxLineWidthPx / calibration.pxPerMm;
+  // Both are cut where the model narrows below that: the photo's outline where a first
+  // registration puts that station.
+  double measureToMm = L;
+  auto registerOn = [&](const std::vector<Eigen::Vector2d>& projection, const std::vector<Eigen::Vector2d>& photoOutline) {
+    const std::vector<Eigen::Vector2d> clipped = withoutNarrowTail(projection, narrowMm);
+    double length = 0.0;
+    for (const auto& p : clipped) length = std::max(length, p.x());
+    measureToMm = length - kNarrowTailMarginMm;
+    const photo::Registration first = photo::registerDorsalPhoto(clipped, length, photoOutline, name, registrationOptions);
+    std::vector<Eigen::Vector2d> photoClipped;
+    for (std::size_t i = 0; i < photoOutline.size(); ++i)
+      if (first.outlineBody[i].x() <= length) photoClipped.push_back(photoOutline[i]);
+    photo::Registration r = photo::registerDorsalPhoto(clipped, length, photoClipped, name, registrationOptions);
+    r.outlineBody = transformed(r.gridToBody, photoOutline);
+    return r;
+  };
+  const std::vector<Eigen::Vector2d> modelOutline = dorsalProjection(curves, sweep);
+  photo::Registration registration = registerOn(modelOutline, silhouette.outlineMm);
+  std::optional<photo::WidthProfile> profile;
+  photo::ParallaxOptions parallax;
+  std::vector<Eigen::Vector2d> outlinePlane = silhouette.outlineMm;
+  if (recipe.photos.cameraHeightMm) {
+    parallax.cameraHeightMm = *recipe.photos.cameraHeightMm;
+    parallax.liftMm = recipe.photos.liftMm;
+    profile = topOutlineHeightOnTheGrid(curves, registration);
+    outlinePlane = photo::correctParallax(silhouette.outlineMm, calibration, *profile, parallax);
+    registration = registerOn(modelOutline, outlinePlane);
+  }
+  // A bend or a width change over most of the body pulls the similarity (its scale by up to
+  // 1.5 %): the photo is registered again to the model as the first correction corrects it,
+  // which has the photo's shape, and the correction measured again from that placement.
+  options.photoToleranceMm = std::hypot(calibration.rmsMm, kSilhouetteAccuracyPx / calibration.pxPerMm) / registration.scale;
+  options.curveToleranceMm = recipe.curves.digitizerToleranceMm;
+  for (int pass = 0; pass < kDorsalRegistrationPasses; ++pass) {
+    const WidthCorrection first = computeWidthCorrection(curves, registration.outlineBody, options, sweep, measureToMm);
+    if (!first.any()) break;
+    CurveSet corrected = curves;
+    applyWidthCorrection(corrected, first);
+    registration = registerOn(dorsalProjection(corrected, sweep), outlinePlane);
+    options.photoToleranceMm = std::hypot(calibration.rmsMm, kSilhouetteAccuracyPx / calibration.pxPerMm) / registration.scale;
+  }
+  photo::checkGridSpacing(name, recipe.photos.gridMm, registration.photoLengthMm, L);
+  if (std::abs(registration.scale - 1.0) > kLengthWarningFraction)
+    warnings.push_back({{name, 0, 0}, fmt::format("the fish is {:.2f} mm long on the top photo and the specimen {:.2f} mm: they "
+                                                  "differ by {:.1f} %, more than {:.0f} % (shrinkage of the cast, the wrong grid "
+                                                  "spacing, or parallax); the photo is scaled to the specimen",
+                                                  registration.photoLengthMm, L, 100.0 * (registration.scale - 1.0),
+                                                  100.0 * kLengthWarningFraction)});
+  DorsalPhotoCorrection c;
+  c.photo = name;
+  c.registrationScale = registration.scale;
+  c.registrationRmsMm = registration.rmsMm;
+  c.mirroredRmsMm = registration.mirroredRmsMm;
+  c.photoLengthMm = registration.photoLengthMm;
+  c.calibrationRmsMm = calibration.rmsMm;
+  c.silhouetteAccuracyMm = kSilhouetteAccuracyPx / calibration.pxPerMm;
+  options.photoToleranceMm = std::hypot(c.calibrationRmsMm, c.silhouetteAccuracyMm) / registration.scale;  // in model mm
+  options.curveToleranceMm = recipe.curves.digitizerToleranceMm;
+  c.cameraHeightMm = recipe.photos.cameraHeightMm;
+  c.liftMm = recipe.photos.liftMm;
+  c.applied = recipe.photos.correct;
+  c.correction = computeWidthCorrection(curves, registration.outlineBody, options, sweep, measureToMm);
+  if (registration.rmsMm > kTopOutlineMismatchMm) {
+    warnings.push_back({{name, 0, 0}, fmt::format("the top photo's outline does not match the model's top view: {:.2f} mm RMS "
+                                                  "after registration, more than {:.1f} mm (a side photo given as the top one, or "
+                                                  "another fish?); its correction of up to {:.2f} mm is not applied",
+                                                  registration.rmsMm, kTopOutlineMismatchMm, c.correction.maxMoveMm)});
+    for (WidthStation& s : c.correction.profile) s.rightMm = s.leftMm = s.midlineOffsetMm = s.tiltDeg = 0.0, s.widthScale = 1.0, s.applied = false;
+    c.correction.maxMoveMm = c.correction.maxTiltDeg = 0.0;
+  }
+  for (const FairedCurve& s : curves.sections) c.table.push_back(c.correction.at(s.stationMm));
+  {
+    CurveSet after = curves;
+    if (c.applied) applyWidthCorrection(after, c.correction);
+    const Eigen::Matrix3d bodyToGrid = registration.gridToBody.inverse();
+    auto onPhoto = [&](const CurveSet& set) {
+      std::vector<Eigen::Vector2d> grid = transformed(bodyToGrid, dorsalProjection(set, sweep));
+      return profile ? photo::applyParallax(grid, calibration, *profile, parallax) : grid;
+    };
+    c.figurePng = photo::renderCorrectionFigure(image, calibration, silhouette.outlinePx, onPhoto(curves), onPhoto(after)).png;
+  }
+  return c;
+}
+
 }  // namespace
 
 BodyModel build(const Recipe& recipe, const BuildOptions& options, ProgressSink* progress) {
@@ -171,6 +298,10 @@ BodyModel build(const Recipe& recipe, const BuildOptions& options, ProgressSink*
   if (recipe.photos.lateral && !withPhoto.correctCurves)
     withPhoto.correctCurves = [&recipe](const CurveSet& curves, Warnings& warnings) {
       return correctAgainstLateralPhoto(*recipe.photos.lateral, recipe, curves, warnings);
+    };
+  if (recipe.photos.dorsal && !withPhoto.correctCurvesDorsal)
+    withPhoto.correctCurvesDorsal = [&recipe](const CurveSet& curves, Warnings& warnings) {
+      return correctAgainstDorsalPhoto(*recipe.photos.dorsal, recipe, curves, warnings);
     };
   BodyModel model = buildBodyModel(std::move(session), recipe, withPhoto, progress);
   model.timings.insert(model.timings.begin(), {"read", ms});

@@ -103,6 +103,7 @@ void validate(const SimulateOptions& o) {
   if (!(std::abs(o.lateralBendMm) <= 50.0)) bad("lateral bend must be between -50 and 50 mm");
   speciesParameters(o.species);
   if (!(o.distension >= 0.0 && o.distension <= 0.3)) bad("distension must be between 0 and 0.3 (a fraction of body height)");
+  if (!(std::abs(o.widthChange) <= 0.3)) bad("width change must be between -0.3 and 0.3 (a fraction of the body's width)");
 }
 
 BodyParameters speciesParameters(const std::string& species) {
@@ -112,9 +113,14 @@ BodyParameters speciesParameters(const std::string& species) {
   throwInputError({}, "unknown species '" + species + "': expected albifrons, eel or stout");
 }
 
-Point3 distortCast(const ParametricBody& body, const Point3& p, double bendMm, double distension, double lateralBendMm) {
+Point3 distortCast(const ParametricBody& body, const Point3& p, double bendMm, double distension, double lateralBendMm,
+                   double widthChange) {
   Point3 q = p;
   const double L = body.length();
+  if (widthChange != 0.0) {
+    const double s = (q.x() - L * 25.0 / 190.0) / (L * 85.0 / 190.0);  // C2 bump over the trunk
+    if (s > 0.0 && s < 1.0) q.y() *= 1.0 + widthChange * std::pow(4.0 * s * (1.0 - s), 3.0);
+  }
   // Written as L·25/190 (not L·(25/190)) so that the 190 mm albifrons gets exactly 25, 60 and 50.
   const double bumpStart = L * 25.0 / 190.0, bumpEnd = L * 60.0 / 190.0;
   if (distension != 0.0) {
@@ -238,7 +244,7 @@ SimulatedCast simulateCast(const SimulateOptions& options) {
     curve.name = names[i];
     curve.role = truth.role;
     for (const Point3& p : truth.body) {
-      truth.cast.push_back(distortCast(body, p, options.bendMm, options.distension, options.lateralBendMm));
+      truth.cast.push_back(distortCast(body, p, options.bendMm, options.distension, options.lateralBendMm, options.widthChange));
       Point3 q = result.bodyToDigitizer * truth.cast.back();
       const double ex = noise.normal(), ey = noise.normal(), ez = noise.normal();
       q += sigma * Point3(ex, ey, ez);

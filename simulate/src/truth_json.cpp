@@ -22,10 +22,51 @@ ordered_json shapeJson(const SectionShape& s) {
   return {{"half_width_ratio", s.halfWidthRatio}, {"keel_power", s.keelPower}, {"dorsal_power", s.dorsalPower},
           {"roundness", s.roundness}};
 }
+ordered_json photoJson(const PhotoTruth& photo) {
+  ordered_json outline = ordered_json::array();
+  for (const auto& q : photo.outlinePx)  // 1/1000 px is far below any test's tolerance
+    outline.push_back({std::round(q.x() * 1000.0) / 1000.0, std::round(q.y() * 1000.0) / 1000.0});
+  ordered_json out = {{"file", photo.file},
+                      {"width", photo.width},
+                      {"height", photo.height},
+                      {"channels", photo.channels},
+                      {"bit_depth", photo.bitDepth},
+                      {"px_per_mm", photo.pxPerMm},
+                      {"grid_mm", photo.gridMm},
+                      {"view", photo.view == PhotoView::Lateral ? "lateral: the undistorted x-z silhouette, snout left, dorsal up"
+                                                                 : "dorsal: the undistorted x-y silhouette seen from above, snout left, "
+                                                                   "the fish's right (+y) up; body_to_grid maps body (x, y)"},
+                      {"pixel_convention", "x right, y down, pixel centres at integer coordinates (OpenCV)"},
+                      {"body_to_grid", rows(photo.bodyToGrid)},
+                      {"grid_to_pixel", rows(photo.gridToPixel)},
+                      {"body_to_pixel", rows(photo.bodyToPixel)},
+                      {"mapping_note", "3x3 row-major homogeneous: [px, py, w] = M * [x_mm, z_mm, 1], ideal pixel = (px/w, py/w); "
+                                       "then the lens distortion gives the image pixel"},
+                      {"lens_distortion", {{"k1", photo.lens.k1},
+                                           {"centre_px", {photo.lens.centre.x(), photo.lens.centre.y()}},
+                                           {"radius_px", photo.lens.radius},
+                                           {"model", "image = c + (ideal - c)*(1 + k1*r^2), r = |ideal - c|/radius_px"}}},
+                      {"outline_px", outline},
+                      {"outline_note", photo.view == PhotoView::Lateral
+                                           ? "the silhouette in image pixels: dorsal edge snout -> tail, then ventral edge tail -> snout"
+                                           : "the silhouette in image pixels: right side (+y) snout -> tail, then left side tail -> snout"}};
+  if (photo.cameraHeightMm > 0.0)
+    out["parallax"] = {
+        {"camera_height_mm", photo.cameraHeightMm},
+        {"lift_mm", photo.liftMm},
+        {"nadir_grid_mm", {photo.nadirGridMm.x(), photo.nadirGridMm.y()}},
+        {"model", photo.view == PhotoView::Lateral
+                      ? "the outline lies d = half-width(x) + lift_mm above the grid (the widest point's |y|); the camera sees "
+                        "a grid-plane point g of it at c + (g - c)*D/(D - d), c = nadir_grid_mm, D = camera_height_mm; "
+                        "body_to_grid places the true (orthographic) outline, outline_px is what the camera sees"
+                      : "the outline lies d = z_widest(x) - z_v(x) + lift_mm above the grid (the widest point above the "
+                        "ventral edge); seen at c + (g - c)*D/(D - d); outline_px is what the camera sees"}};
+  return out;
+}
 }  // namespace
 
 std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& files,
-                                const std::optional<PhotoTruth>& photo) {
+                                const std::optional<PhotoTruth>& photo, const std::optional<PhotoTruth>& dorsalPhoto) {
   const SimulateOptions& o = cast.options;
   const BodyParameters& b = cast.body;
   const ParametricBody body(b);
@@ -59,6 +100,7 @@ std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& fil
                   {"random_directions", o.randomDirections}, {"bend_mm", o.bendMm}, {"distension", o.distension}};
   if (o.species != "albifrons") j["options"]["species"] = o.species;  // (absent: albifrons, as before species were added)
   if (o.lateralBendMm != 0.0) j["options"]["lateral_bend_mm"] = o.lateralBendMm;
+  if (o.widthChange != 0.0) j["options"]["width_change"] = o.widthChange;
   j["noise"] = {{"rms_3d_mm", o.noiseMm},
                 {"per_axis_sigma_mm", o.noiseMm / std::sqrt(3.0)},
                 {"definition", "noise_mm is the 3-D RMS of the position error: independent Gaussian noise on each "
@@ -75,6 +117,10 @@ std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& fil
   if (o.lateralBendMm != 0.0) {
     j["distortions"]["lateral_bend_mm"] = o.lateralBendMm;
     j["distortions"]["lateral_bend_model"] = "as bend_mm in y: the axis follows y = lateral_bend_mm*((x-x0)/(L-x0))^3 past x0 = L*50/190";
+  }
+  if (o.widthChange != 0.0) {
+    j["distortions"]["width_change"] = o.widthChange;
+    j["distortions"]["width_change_model"] = "before the bends: y *= 1 + width_change*(4s(1-s))^3, s = (x - L*25/190)/(L*85/190) in [0,1]";
   }
   ordered_json pose;
   pose["body_to_digitizer"] = rows(cast.bodyToDigitizer.matrix());
@@ -111,46 +157,8 @@ std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& fil
                      {"numbering", "node 0 the snout pole, then grid[0]-1 rings at v = i/grid[0] snout to tail, each of "
                                    "grid[1] nodes at u = j/grid[1] from the dorsal rail toward +y, the tail pole last; "
                                    "triangle fans at the poles, quads between, counter-clockwise seen from outside"}};
-  if (photo) {
-    ordered_json outline = ordered_json::array();
-    for (const auto& q : photo->outlinePx)  // 1/1000 px is far below any test's tolerance
-      outline.push_back({std::round(q.x() * 1000.0) / 1000.0, std::round(q.y() * 1000.0) / 1000.0});
-    j["photo"] = {{"file", photo->file},
-                  {"width", photo->width},
-                  {"height", photo->height},
-                  {"channels", photo->channels},
-                  {"bit_depth", photo->bitDepth},
-                  {"px_per_mm", photo->pxPerMm},
-                  {"grid_mm", photo->gridMm},
-                  {"view", photo->view == PhotoView::Lateral ? "lateral: the undistorted x-z silhouette, snout left, dorsal up"
-                                                             : "dorsal: the undistorted x-y silhouette seen from above, snout left, "
-                                                               "the fish's right (+y) up; body_to_grid maps body (x, y)"},
-                  {"pixel_convention", "x right, y down, pixel centres at integer coordinates (OpenCV)"},
-                  {"body_to_grid", rows(photo->bodyToGrid)},
-                  {"grid_to_pixel", rows(photo->gridToPixel)},
-                  {"body_to_pixel", rows(photo->bodyToPixel)},
-                  {"mapping_note", "3x3 row-major homogeneous: [px, py, w] = M * [x_mm, z_mm, 1], ideal pixel = (px/w, py/w); "
-                                   "then the lens distortion gives the image pixel"},
-                  {"lens_distortion", {{"k1", photo->lens.k1},
-                                       {"centre_px", {photo->lens.centre.x(), photo->lens.centre.y()}},
-                                       {"radius_px", photo->lens.radius},
-                                       {"model", "image = c + (ideal - c)*(1 + k1*r^2), r = |ideal - c|/radius_px"}}},
-                  {"outline_px", outline},
-                  {"outline_note", photo->view == PhotoView::Lateral
-                                       ? "the silhouette in image pixels: dorsal edge snout -> tail, then ventral edge tail -> snout"
-                                       : "the silhouette in image pixels: right side (+y) snout -> tail, then left side tail -> snout"}};
-    if (photo->cameraHeightMm > 0.0)
-      j["photo"]["parallax"] = {
-          {"camera_height_mm", photo->cameraHeightMm},
-          {"lift_mm", photo->liftMm},
-          {"nadir_grid_mm", {photo->nadirGridMm.x(), photo->nadirGridMm.y()}},
-          {"model", photo->view == PhotoView::Lateral
-                        ? "the outline lies d = half-width(x) + lift_mm above the grid (the widest point's |y|); the camera sees "
-                          "a grid-plane point g of it at c + (g - c)*D/(D - d), c = nadir_grid_mm, D = camera_height_mm; "
-                          "body_to_grid places the true (orthographic) outline, outline_px is what the camera sees"
-                        : "the outline lies d = z_widest(x) - z_v(x) + lift_mm above the grid (the widest point above the "
-                          "ventral edge); seen at c + (g - c)*D/(D - d); outline_px is what the camera sees"}};
-  }
+  if (photo) j["photo"] = photoJson(*photo);
+  if (dorsalPhoto) j["photo_dorsal"] = photoJson(*dorsalPhoto);
   return j.dump(2) + "\n";
 }
 

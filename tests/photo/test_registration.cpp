@@ -1,4 +1,4 @@
-// Registration of a lateral outline to the model's: a known similarity is recovered, and a
+// Registration of a lateral (and a top) outline to the model's: a known similarity is recovered, and a
 // mirrored outline is an input error naming the photo.
 #include <gtest/gtest.h>
 
@@ -53,6 +53,43 @@ TEST(Registration, AMirroredOutlineIsAnInputErrorNamingThePhoto) {
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::Input);
     EXPECT_NE(std::string(e.what()).find("side-b.png"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mirrored"), std::string::npos) << e.what();
+  }
+}
+
+// A top outline: the registration recovers its similarity; a fish's top outline is symmetric,
+// so the mirrored placement fits as well, and that is no error.
+TEST(Registration, ATopOutlineIsRegisteredAndItsSymmetryIsNoError) {
+  const auto& body = phototest::truthBody();
+  const std::vector<Eigen::Vector2d> model = body.dorsalOutline(400);
+  const auto photo = placed(body.dorsalOutline(1500), 0.99, -0.02, {120.0, 40.0});
+  const photo::Registration r = photo::registerDorsalPhoto(model, body.length(), photo, "top.png");
+  EXPECT_NEAR(r.scale, 0.99, 5e-4);
+  EXPECT_LT(r.rmsMm, 0.01);
+  EXPECT_LT(r.mirroredRmsMm, 0.05);  // nearly as good: the outline is its own mirror image
+  double worst = 0.0;
+  for (const auto& p : r.outlineBody)
+    if (p.x() < body.length() - 3.0) worst = std::max(worst, phototest::distanceToPolygon(p, model));
+  EXPECT_LT(worst, 0.2);
+}
+
+// A top outline that is not symmetric (the model bent sideways, and the photo of the same bent
+// fish seen from below): the mirrored placement fits clearly better, an input error naming it.
+TEST(Registration, ATopOutlineSeenFromBelowIsAnInputErrorWhenItCanBeTold) {
+  const auto& body = phototest::truthBody();
+  auto bent = [&](std::vector<Eigen::Vector2d> outline) {
+    for (auto& p : outline)
+      if (p.x() > 50.0) p.y() += 8.0 * std::pow((p.x() - 50.0) / (body.length() - 50.0), 3.0);
+    return outline;
+  };
+  const std::vector<Eigen::Vector2d> model = bent(body.dorsalOutline(400));
+  const auto photo = placed(bent(body.dorsalOutline(1500)), 1.0, 0.01, {120.0, 40.0}, true);
+  try {
+    photo::registerDorsalPhoto(model, body.length(), photo, "below.png");
+    FAIL() << "a top outline seen from below was registered";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input);
+    EXPECT_NE(std::string(e.what()).find("below.png"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("mirrored"), std::string::npos) << e.what();
   }
 }

@@ -3,6 +3,7 @@
 //
 //   curves      clean, classify, find the body frame, fair, place sections on the rails
 //   correction  against the lateral reference photo (BuildOptions::correctCurves), on the curves
+//   dorsal correction  against the top photo (BuildOptions::correctCurvesDorsal), after it
 //   sweep       the two-rail sweep into one B-spline surface, and its fit to every point
 //   solid       the closed B-rep solid (STEP/IGES, volume)          ┐
 //   grid meshes the low and high tracking meshes, validated          ├ run concurrently
@@ -28,6 +29,7 @@
 #include "bodymodel/print_mesh.hpp"
 #include "bodymodel/recipe.hpp"
 #include "bodymodel/sweep.hpp"
+#include "bodymodel/width_correction.hpp"
 
 namespace bodymodel {
 
@@ -50,6 +52,10 @@ struct BuildOptions {
   // modeler reads no photo; bodymodel::build (pipeline.hpp) sets this when the recipe names a
   // lateral photo. Its result is applied to the curves unless recipe.photos.correct is false.
   std::function<PhotoCorrection(const CurveSet&, Warnings&)> correctCurves;
+  // The correction against the top photo (the lateral bend and the width), run after the lateral
+  // one on the curves it corrected (stage "dorsal correction"); bodymodel::build sets it when the
+  // recipe names a dorsal photo. Applied unless recipe.photos.correct is false.
+  std::function<DorsalPhotoCorrection(const CurveSet&, Warnings&)> correctCurvesDorsal;
 };
 
 // Told about each stage as it starts and ends (for progress on a terminal). Calls may come
@@ -89,6 +95,7 @@ struct BodyModel {
   DigitizedSession session;      // the points as read, in mm, digitizer frame
   CurveSet curves;               // faired rails and sections, body frame (corrected against the photo)
   std::optional<PhotoCorrection> correction;  // the correction against the lateral photo, when there was one
+  std::optional<DorsalPhotoCorrection> dorsalCorrection;  // ... against the top photo, when there was one
   BodySurface surface;           // the NURBS surface and its fit to the curves and points
   BodySolid solid;               // stopAfter == All only
   GridMeshResult low, high;      // stopAfter == All only

@@ -57,5 +57,8 @@ std::string curvesJson(const BodyModel& model);
 // corrections.csv: the correction against the lateral photo at each section's station, mm
 // (empty without one).
 std::string correctionsCsv(const BodyModel& model);
+// corrections-dorsal.csv: the correction against the top photo at each section's station, mm
+// (empty without one).
+std::string dorsalCorrectionsCsv(const BodyModel& model);
 
 }  // namespace bodymodel

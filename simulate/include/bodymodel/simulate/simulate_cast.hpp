@@ -44,6 +44,8 @@ struct SimulateOptions {
   double bendMm = 0.0;          // smooth dorso-ventral trunk bend of the cast: tail tip moves by this (+ = dorsal)
   double lateralBendMm = 0.0;   // smooth lateral trunk bend of the cast: tail tip moves by this (+ = the fish's right)
   double distension = 0.0;      // abdominal distension: belly drops by this fraction of h over x 0.13–0.32 L
+  double widthChange = 0.0;     // the cast's width changed: |y| scaled by 1 + this at the peak of a bump over x 0.13–0.58 L
+                                // (−0.3..0.3; a cast squeezed flat or swollen sideways)
 };
 
 // The body of a species name (albifrons, eel, stout); an Input error names the valid ones.
@@ -79,8 +81,10 @@ SimulatedCast simulateCast(const SimulateOptions& options = {});
 // pushes the ventral half down (weight (1 − w)², bump C2 on x ∈ [25/190 L, 60/190 L]); the bend
 // rotates each station about the body axis point at height 0 so the axis follows
 // z = bendMm·((x − x0)/(L − x0))³ past x0 = 50/190 L (the tail tip moves by exactly bendMm);
-// the lateral bend does the same in y (about the axis point at y = 0).
-Point3 distortCast(const ParametricBody& body, const Point3& p, double bendMm, double distension, double lateralBendMm = 0.0);
+// the lateral bend does the same in y (about the axis point at y = 0); the width change scales
+// y by 1 + widthChange·(4s(1 − s))³, s = (x − 25/190 L)/(85/190 L) in [0, 1] (C2), before the bends.
+Point3 distortCast(const ParametricBody& body, const Point3& p, double bendMm, double distension, double lateralBendMm = 0.0,
+                   double widthChange = 0.0);
 
 // A body-frame point back from digitizer coordinates in file units.
 Point3 digitizerToBody(const SimulatedCast& cast, const Point3& digitizerPoint);

@@ -37,8 +37,10 @@ struct TruthFiles {
   int meshAround = 48;
 };
 
-// Deterministic JSON text (2-space indent, keys in a fixed order, trailing newline).
+// Deterministic JSON text (2-space indent, keys in a fixed order, trailing newline). The lateral
+// photo's block is "photo", the top photo's (when rendered) "photo_dorsal", with the same fields.
 std::string simulationTruthJson(const SimulatedCast& cast, const TruthFiles& files,
-                                const std::optional<PhotoTruth>& photo);
+                                const std::optional<PhotoTruth>& photo,
+                                const std::optional<PhotoTruth>& dorsalPhoto = std::nullopt);
 
 }  // namespace bodymodel

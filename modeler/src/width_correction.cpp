@@ -1,0 +1,362 @@
+#include "bodymodel/width_correction.hpp"
+
+#include <Geom_BSplineCurve.hxx>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bodymodel/error.hpp"
+#include "sweep_steps.hpp"
+
+namespace bodymodel {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+double smoothstep(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+// The swept grid of the curves (the sweep's steps 1–3): the rings the surface is fitted to.
+detail::SweptGrid sweptGrid(const CurveSet& curves, const SweepOptions& sweep) {
+  if (curves.sections.size() < 2) throwGeometryError("the correction against the top photo needs at least 2 sections");
+  const detail::RailPair rails(curves);
+  const std::vector<double> stations = rails.stations();
+  const detail::CompatibleSections sections = detail::sampleCompatibleSections(curves, rails, stations, sweep);
+  return detail::buildSweptGrid(rails, sections, stations, sweep, curves.dorsalRail.source);
+}
+
+WidthStation lerp(const WidthStation& a, const WidthStation& b, double t, double x) {
+  WidthStation c = a;
+  auto mix = [t](double p, double q) { return p + t * (q - p); };
+  c.xMm = x;
+  c.modelRightY = mix(a.modelRightY, b.modelRightY);
+  c.modelLeftY = mix(a.modelLeftY, b.modelLeftY);
+  c.measuredRightMm = mix(a.measuredRightMm, b.measuredRightMm);
+  c.measuredLeftMm = mix(a.measuredLeftMm, b.measuredLeftMm);
+  c.rightMm = mix(a.rightMm, b.rightMm);
+  c.leftMm = mix(a.leftMm, b.leftMm);
+  c.midlineMm = mix(a.midlineMm, b.midlineMm);
+  c.midlineOffsetMm = mix(a.midlineOffsetMm, b.midlineOffsetMm);
+  c.widthScale = mix(a.widthScale, b.widthScale);
+  c.leanDeg = mix(a.leanDeg, b.leanDeg);
+  c.tiltDeg = mix(a.tiltDeg, b.tiltDeg);
+  c.toleranceMm = mix(a.toleranceMm, b.toleranceMm);
+  c.measured = a.measured && b.measured;
+  c.applied = a.applied || b.applied;
+  return c;
+}
+
+// The gate by lobes: a run of differences of one sign (between two zero crossings) is applied
+// whole, by the share its largest significance earns (none within the tolerance, all beyond
+// twice it), so that a bend or a width change significant at its peak is applied along its
+// whole run, where it fades into the tolerance too, and a lobe of noise is not applied at all.
+std::vector<double> lobeShares(const std::vector<double>& d, const std::vector<double>& tolerance) {
+  std::vector<double> share(d.size(), 0.0);
+  for (std::size_t i = 0; i < d.size();) {
+    std::size_t j = i;
+    double best = 0.0;
+    while (j < d.size() && (d[j] > 0.0) == (d[i] > 0.0) && d[j] != 0.0) {
+      const double t = tolerance[j];
+      best = std::max(best, t > 0.0 ? smoothstep((std::abs(d[j]) - t) / t) : 1.0);
+      ++j;
+    }
+    if (j == i) ++j;  // an exact zero: a lobe of its own, nothing to apply
+    for (std::size_t k = i; k < j; ++k) share[k] = best;
+    i = j;
+  }
+  return share;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> dorsalProjection(const CurveSet& curves, const SweepOptions& sweep) {
+  const detail::SweptGrid g = sweptGrid(curves, sweep);
+  const Eigen::Index rings = g.xyz[0].rows(), around = g.xyz[0].cols();
+  std::vector<Eigen::Vector2d> right{Eigen::Vector2d(g.snout.x(), g.snout.y())}, left;
+  for (Eigen::Index r = 1; r + 1 < rings; ++r) {
+    Eigen::Index hi = 0, lo = 0;
+    for (Eigen::Index j = 1; j < around; ++j) {
+      if (g.xyz[1](r, j) > g.xyz[1](r, hi)) hi = j;
+      if (g.xyz[1](r, j) < g.xyz[1](r, lo)) lo = j;
+    }
+    right.emplace_back(g.xyz[0](r, hi), g.xyz[1](r, hi));
+    left.emplace_back(g.xyz[0](r, lo), g.xyz[1](r, lo));
+  }
+  right.emplace_back(g.tail.x(), g.tail.y());
+  right.insert(right.end(), left.rbegin(), left.rend());
+  return right;
+}
+
+std::vector<Eigen::Vector2d> withoutNarrowTail(const std::vector<Eigen::Vector2d>& projection, double minWidthMm) {
+  if (projection.empty()) return projection;
+  double x0 = projection.front().x(), x1 = x0;
+  for (const auto& p : projection) x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+  std::vector<double> xs;
+  for (double x = x0 + 0.25; x < x1; x += 0.25) xs.push_back(x);
+  const LateralEdges e = edgesAt(projection, xs);
+  if (e.x.empty()) return projection;
+  // From the widest station toward the tail: the first narrower than minWidth ends it.
+  std::size_t widest = 0;
+  for (std::size_t i = 0; i < e.x.size(); ++i)
+    if (e.dorsalZ[i] - e.ventralZ[i] > e.dorsalZ[widest] - e.ventralZ[widest]) widest = i;
+  double clip = x1;
+  for (std::size_t i = widest; i < e.x.size(); ++i)
+    if (e.dorsalZ[i] - e.ventralZ[i] < minWidthMm) {
+      clip = e.x[i];
+      break;
+    }
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& p : projection)
+    if (p.x() <= clip) out.push_back(p);
+  return out;
+}
+
+WidestHeights widestPointHeights(const CurveSet& curves, const SweepOptions& sweep, double stepMm) {
+  const detail::SweptGrid g = sweptGrid(curves, sweep);
+  const Eigen::Index rings = g.xyz[0].rows(), around = g.xyz[0].cols();
+  // Per ring: x, and the widest point's height above the ring's lowest point.
+  std::vector<double> ringX, ringH;
+  for (Eigen::Index r = 1; r + 1 < rings; ++r) {
+    Eigen::Index widest = 0, lowest = 0;
+    for (Eigen::Index j = 1; j < around; ++j) {
+      if (std::abs(g.xyz[1](r, j)) > std::abs(g.xyz[1](r, widest))) widest = j;
+      if (g.xyz[2](r, j) < g.xyz[2](r, lowest)) lowest = j;
+    }
+    ringX.push_back(g.xyz[0].row(r).mean());
+    ringH.push_back(g.xyz[2](r, widest) - g.xyz[2](r, lowest));
+  }
+  WidestHeights out;
+  if (ringX.empty()) return out;
+  const double L = curves.bodyLengthMm;
+  for (double x = 0.0; x <= L + 1e-9; x += stepMm) {
+    const auto it = std::lower_bound(ringX.begin(), ringX.end(), x);
+    const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - ringX.begin()), ringX.size() - 1);
+    out.xMm.push_back(x);
+    out.heightMm.push_back(std::max(0.0, ringH[i]));
+  }
+  return out;
+}
+
+WidthStation WidthCorrection::at(double x) const {
+  if (profile.empty()) return {};
+  if (x <= profile.front().xMm) return lerp(profile.front(), profile.front(), 0.0, x);
+  if (x >= profile.back().xMm) return lerp(profile.back(), profile.back(), 0.0, x);
+  const double s = (x - profile.front().xMm) / stepMm;
+  const std::size_t i = std::min(static_cast<std::size_t>(s), profile.size() - 2);
+  return lerp(profile[i], profile[i + 1], std::clamp((x - profile[i].xMm) / (profile[i + 1].xMm - profile[i].xMm), 0.0, 1.0), x);
+}
+
+Point3 WidthCorrection::apply(const Point3& p) const {
+  if (!any()) return p;
+  // The foot of p on the model's midline: d = p − M(s) has no part along the midline's tangent.
+  double s = p.x();
+  double along = 0.0, across = 0.0;
+  WidthStation c;
+  for (int it = 0; it < 8; ++it) {
+    c = at(s);
+    const double b = c.leanDeg / kRadToDeg;
+    const double dx = p.x() - s, dy = p.y() - c.midlineMm;
+    along = dx * std::cos(b) + dy * std::sin(b);
+    across = -dx * std::sin(b) + dy * std::cos(b);
+    if (std::abs(along) < 1e-9) break;
+    s += along * std::cos(b);
+  }
+  // The same coordinates about the corrected midline, the width scaled.
+  const double b = (c.leanDeg + c.tiltDeg) / kRadToDeg;
+  const double eta = c.widthScale * across;
+  return {s + along * std::cos(b) - eta * std::sin(b), c.midlineMm + c.midlineOffsetMm + along * std::sin(b) + eta * std::cos(b),
+          p.z()};
+}
+
+WidthCorrection computeWidthCorrection(const CurveSet& curves, const std::vector<Eigen::Vector2d>& photoOutline,
+                                       const CorrectionOptions& options, const SweepOptions& sweep, double measureToMm) {
+  const double L = curves.bodyLengthMm;
+  if (!(L > 0.0) || !(options.stepMm > 0.0)) throwGeometryError("the correction needs a body length and a positive step");
+  WidthCorrection out;
+  out.photoToleranceMm = options.photoToleranceMm;
+  out.toleranceMm = std::hypot(options.photoToleranceMm, options.curveToleranceMm);
+  out.stepMm = options.stepMm;
+  const int n = static_cast<int>(std::ceil(L / options.stepMm - 1e-9)) + 1;
+  std::vector<double> xs;
+  for (int i = 0; i < n; ++i) xs.push_back(std::min(L, i * options.stepMm));
+  out.profile.resize(xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) out.profile[i].xMm = xs[i];
+
+  // The model's edges everywhere (at the tips the poles: both edges meet there).
+  const std::vector<Eigen::Vector2d> model = dorsalProjection(curves, sweep);
+  {
+    const LateralEdges e = edgesAt(model, xs);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < xs.size() && !e.x.empty(); ++i) {
+      while (k + 1 < e.x.size() && e.x[k] < xs[i]) ++k;
+      out.profile[i].modelRightY = e.dorsalZ[k];
+      out.profile[i].modelLeftY = e.ventralZ[k];
+    }
+    const Eigen::Vector2d& snout = model.front();
+    const std::size_t tailAt = static_cast<std::size_t>(std::max_element(model.begin(), model.end(), [](const auto& a, const auto& b) {
+                                                          return a.x() < b.x();
+                                                        }) - model.begin());
+    out.profile.front().modelRightY = out.profile.front().modelLeftY = snout.y();
+    out.profile.back().modelRightY = out.profile.back().modelLeftY = model[tailAt].y();
+  }
+
+  // The photo's edges over the measured span.
+  const double first = options.endMarginFraction * L, last = std::min((1.0 - options.endMarginFraction) * L, measureToMm);
+  std::vector<std::size_t> measured;
+  std::vector<double> rawR, rawL;
+  {
+    std::vector<double> span;
+    for (double x : xs)
+      if (x >= first && x <= last) span.push_back(x);
+    const LateralEdges photo = edgesAt(photoOutline, span);
+    const LateralEdges mine = edgesAt(model, photo.x);
+    for (std::size_t k = 0, j = 0; k < photo.x.size(); ++k) {
+      while (j < mine.x.size() && mine.x[j] < photo.x[k]) ++j;
+      if (j == mine.x.size() || mine.x[j] != photo.x[k]) continue;
+      measured.push_back(static_cast<std::size_t>(std::lround(photo.x[k] / options.stepMm)));
+      rawR.push_back(photo.dorsalZ[k] - mine.dorsalZ[j]);
+      rawL.push_back(photo.ventralZ[k] - mine.ventralZ[j]);
+    }
+  }
+  if (measured.size() < 10) throwGeometryError("the top photo's outline does not cover the model's body: no correction measured");
+  const std::vector<double> smoothR = smoothWithin(rawR, options.photoToleranceMm);
+  const std::vector<double> smoothL = smoothWithin(rawL, options.photoToleranceMm);
+  // What the edges say, as the midline's move m = (Δr + Δl)/2 (a bend) and the half-width's
+  // change w = (Δr − Δl)/2: each is gated on its own, so that the two edges' gates, opening at
+  // different stations, do not make a bend out of a width change.
+  std::vector<double> bend(out.profile.size(), 0.0), halfWidth(out.profile.size(), 0.0);
+  for (std::size_t k = 0; k < measured.size(); ++k) {
+    WidthStation& s = out.profile[measured[k]];
+    s.measured = true;
+    s.measuredRightMm = rawR[k];
+    s.measuredLeftMm = rawL[k];
+    bend[measured[k]] = 0.5 * (smoothR[k] + smoothL[k]);
+    halfWidth[measured[k]] = 0.5 * (smoothR[k] - smoothL[k]);
+  }
+  // Outside the measured span: the snout end holds the first bend, the tail end continues the
+  // line through the last 5 % of the body (a bend grows toward the tail tip); the width scale
+  // is held from the nearest measured station (below).
+  const std::size_t i0 = measured.front(), i1 = measured.back();
+  for (std::size_t i = 0; i < i0; ++i) bend[i] = bend[i0];
+  double tailSlope = 0.0;
+  {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
+    const double from = out.profile[i1].xMm - 0.05 * L;
+    for (std::size_t i = i0; i <= i1; ++i) {
+      const WidthStation& s = out.profile[i];
+      if (!s.measured || s.xMm < from) continue;
+      sx += s.xMm, sy += bend[i], sxx += s.xMm * s.xMm, sxy += s.xMm * bend[i], ++cnt;
+    }
+    const double det = cnt * sxx - sx * sx;
+    tailSlope = cnt > 2 && det > 0 ? (cnt * sxy - sx * sy) / det : 0.0;
+    for (std::size_t i = i1 + 1; i < out.profile.size(); ++i) bend[i] = bend[i1] + tailSlope * (out.profile[i].xMm - out.profile[i1].xMm);
+  }
+  // The placement's uncertainty: the top view is held on the head, whose midline in y both
+  // rails carry: a line fitted to their digitized points there, each off by the digitizer's
+  // accuracy per axis (curveTolerance/√3).
+  double centre = 0.0, offsetSigma = 0.0;
+  {
+    std::vector<double> xa;
+    for (const FairedCurve* rail : {&curves.dorsalRail, &curves.ventralRail})
+      for (const DigitizedPoint& p : rail->points)
+        if (p.position.x() >= options.anchorStartFraction * L && p.position.x() <= options.anchorEndFraction * L)
+          xa.push_back(p.position.x());
+    const double sigma = options.curveToleranceMm / std::sqrt(3.0);
+    if (xa.size() >= 3) {
+      for (double x : xa) centre += x;
+      centre /= static_cast<double>(xa.size());
+      double sxx = 0.0;
+      for (double x : xa) sxx += (x - centre) * (x - centre);
+      out.tiltUncertainty = options.gaugeSigmas * sigma / std::sqrt(sxx);
+      offsetSigma = options.gaugeSigmas * sigma / std::sqrt(static_cast<double>(xa.size()));
+    }
+  }
+  // The midline, smoothed (its direction is the sections' lean).
+  std::vector<double> centres;
+  for (const WidthStation& s : out.profile) centres.push_back(0.5 * (s.modelRightY + s.modelLeftY));
+  centres = smoothWithin(centres, 0.25 * options.photoToleranceMm);
+  // The gate (lobeShares), for the bend and the width each.
+  std::vector<double> tolerances;
+  for (const WidthStation& s : out.profile)
+    tolerances.push_back(std::hypot(out.toleranceMm, offsetSigma + out.tiltUncertainty * std::abs(s.xMm - centre)));
+  const std::vector<double> share = lobeShares(bend, tolerances), widthShare = lobeShares(halfWidth, tolerances);
+  for (std::size_t i = 0; i < out.profile.size(); ++i) {
+    WidthStation& s = out.profile[i];
+    s.toleranceMm = tolerances[i];
+    const double m = bend[i] * share[i];
+    const double w = halfWidth[i] * widthShare[i];
+    s.midlineMm = centres[i];
+    const double width = s.modelRightY - s.modelLeftY;
+    s.widthScale = width > 1e-6 ? 1.0 + 2.0 * w / width : 1.0;
+    s.rightMm = m + w;
+    s.leftMm = m - w;
+  }
+  // The width scale held beyond the measured span (the tips are too narrow to measure it).
+  for (std::size_t i = 0; i < out.profile.size(); ++i) {
+    WidthStation& s = out.profile[i];
+    if (i >= i0 && i <= i1) continue;
+    s.widthScale = out.profile[i < i0 ? i0 : i1].widthScale;
+    const double w = 0.5 * (s.widthScale - 1.0) * (s.modelRightY - s.modelLeftY), m = 0.5 * (s.rightMm + s.leftMm);
+    s.rightMm = m + w;
+    s.leftMm = m - w;
+  }
+  for (WidthStation& s : out.profile) {
+    // The midline's move that, with the scale about it, takes both edges to the photo's.
+    s.applied = s.rightMm != 0.0 || s.leftMm != 0.0;
+    s.midlineOffsetMm = s.applied ? s.modelRightY + s.rightMm - s.midlineMm - s.widthScale * (s.modelRightY - s.midlineMm) : 0.0;
+    out.maxMoveMm = std::max({out.maxMoveMm, std::abs(s.rightMm), std::abs(s.leftMm)});
+  }
+  // The lean of the model's midline and the turn back: by the bend's slope (smoothed, before
+  // the gate) times the gate's share, so that the gate's opening does not steepen it. Slopes
+  // over ±2 mm; past the measured span both are held (the midline runs into the tips there).
+  const std::size_t reach = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(2.0 / options.stepMm)));
+  for (std::size_t i = i0; i <= i1; ++i) {
+    const std::size_t a = i >= i0 + reach ? i - reach : i0, b = std::min(i + reach, i1);
+    const double dx = out.profile[b].xMm - out.profile[a].xMm;
+    if (!(dx > 0.0)) continue;
+    const double lean = (centres[b] - centres[a]) / dx;
+    const double bendSlope = share[i] * (bend[b] - bend[a]) / dx;
+    WidthStation& s = out.profile[i];
+    s.leanDeg = std::atan(lean) * kRadToDeg;
+    s.tiltDeg = bendSlope == 0.0 ? 0.0 : (std::atan(lean + bendSlope) - std::atan(lean)) * kRadToDeg;
+  }
+  for (std::size_t i = 0; i < out.profile.size(); ++i) {
+    if (i >= i0 && i <= i1) continue;
+    const WidthStation& held = out.profile[i < i0 ? i0 : i1];
+    out.profile[i].leanDeg = held.leanDeg;
+    out.profile[i].tiltDeg = i < i0 ? held.tiltDeg : (std::atan(std::tan(held.leanDeg / kRadToDeg) + share[i] * tailSlope) -
+                                                      held.leanDeg / kRadToDeg) * kRadToDeg;
+  }
+  for (const WidthStation& s : out.profile) out.maxTiltDeg = std::max(out.maxTiltDeg, std::abs(s.tiltDeg));
+  return out;
+}
+
+void applyWidthCorrection(CurveSet& curves, const WidthCorrection& correction) {
+  if (!correction.any()) return;
+  auto move = [&](FairedCurve& c) {
+    for (DigitizedPoint& p : c.points) p.position = correction.apply(p.position);
+    if (!c.curve.IsNull()) {
+      Handle(Geom_BSplineCurve) copy = Handle(Geom_BSplineCurve)::DownCast(c.curve->Copy());  // the set's copies share it
+      for (int i = 1; i <= copy->NbPoles(); ++i) {
+        const gp_Pnt q = copy->Pole(i);
+        const Point3 moved = correction.apply({q.X(), q.Y(), q.Z()});
+        copy->SetPole(i, gp_Pnt(moved.x(), moved.y(), moved.z()));
+      }
+      c.curve = copy;
+    }
+  };
+  move(curves.dorsalRail);
+  move(curves.ventralRail);
+  for (FairedCurve& s : curves.sections) {
+    move(s);
+    s.dorsal.point = correction.apply(s.dorsal.point);
+    s.ventral.point = correction.apply(s.ventral.point);
+  }
+  const Point3 snout(0.0, 0.0, 0.0), tail(curves.bodyLengthMm, 0.0, 0.0);
+  curves.snoutTipShift = correction.apply(snout + curves.snoutTipShift) - snout;
+  curves.tailTipShift = correction.apply(tail + curves.tailTipShift) - tail;
+}
+
+}  // namespace bodymodel
