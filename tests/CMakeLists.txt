@@ -82,3 +82,7 @@ set_tests_properties(operator_sessions_50 PROPERTIES ENVIRONMENT BODYMODEL_PROPE
 # tests/pipeline/test_photo_correction.cpp), about 6 minutes: `ctest -L correction`.
 add_test(NAME photo_correction_12 COMMAND test_pipeline --gtest_filter=*TwelveCasts* --gtest_also_run_disabled_tests)
 set_tests_properties(photo_correction_12 PROPERTIES LABELS "property;correction" TIMEOUT 1800)
+# The correction against the top photo on 10 more simulated casts of two species (the default
+# suite runs 4; tests/pipeline/test_dorsal_correction.cpp), about 3 minutes: `ctest -L correction`.
+add_test(NAME dorsal_correction_10 COMMAND test_pipeline --gtest_filter=*TenCastsOfTwoSpecies* --gtest_also_run_disabled_tests)
+set_tests_properties(dorsal_correction_10 PROPERTIES LABELS "property;correction" TIMEOUT 1800)

@@ -174,9 +174,11 @@ photo::WidthProfile topOutlineHeightOnTheGrid(const CurveSet& curves, const phot
   return profile;
 }
 
-// The registration RMS of a top photo beyond which its outline is not the fish's top view (a
-// side photo given as the top one, another fish): a warning, the correction is not applied.
+// A top photo whose registration needs more than this RMS, or a scale this far from the
+// specimen's, does not show the fish's top view (a side photo given as the top one, another
+// fish): a warning, and its correction is not applied.
 constexpr double kTopOutlineMismatchMm = 1.5;
+constexpr double kTopOutlineMismatchScale = 0.1;
 constexpr double kNarrowTailFactor = 1.2;       // the tail narrower than this × the grid lines' opening is left out
 constexpr int kDorsalRegistrationPasses = 2;    // registrations against the corrected model
 constexpr double kNarrowTailMarginMm = 2.0;     // measured up to this far before the cut
@@ -262,11 +264,13 @@ DorsalPhotoCorrection correctAgainstDorsalPhoto(const std::filesystem::path& fil
   c.liftMm = recipe.photos.liftMm;
   c.applied = recipe.photos.correct;
   c.correction = computeWidthCorrection(curves, registration.outlineBody, options, sweep, measureToMm);
-  if (registration.rmsMm > kTopOutlineMismatchMm) {
-    warnings.push_back({{name, 0, 0}, fmt::format("the top photo's outline does not match the model's top view: {:.2f} mm RMS "
-                                                  "after registration, more than {:.1f} mm (a side photo given as the top one, or "
-                                                  "another fish?); its correction of up to {:.2f} mm is not applied",
-                                                  registration.rmsMm, kTopOutlineMismatchMm, c.correction.maxMoveMm)});
+  if (registration.rmsMm > kTopOutlineMismatchMm || std::abs(registration.scale - 1.0) > kTopOutlineMismatchScale) {
+    warnings.push_back({{name, 0, 0}, fmt::format("the top photo's outline does not match the model's top view: it registers with "
+                                                  "{:.2f} mm RMS (at most {:.1f} mm expected) at a scale of {:.3f} photo mm per model "
+                                                  "mm (within {:.0f} % of 1 expected); a side photo given as the top one, or another "
+                                                  "fish? Its correction of up to {:.2f} mm is not applied",
+                                                  registration.rmsMm, kTopOutlineMismatchMm, registration.scale,
+                                                  100.0 * kTopOutlineMismatchScale, c.correction.maxMoveMm)});
     for (WidthStation& s : c.correction.profile) s.rightMm = s.leftMm = s.midlineOffsetMm = s.tiltDeg = 0.0, s.widthScale = 1.0, s.applied = false;
     c.correction.maxMoveMm = c.correction.maxTiltDeg = 0.0;
   }

@@ -57,14 +57,14 @@ TEST(CommandLine, ANegativeSeedIsAUsageError) {
 
 TEST(CommandLine, QuietPrintsNoSummaryButKeepsTheWarningsOnStderr) {
   const fs::path out = bodymodel::test::scratchPath("cli", "quiet");
-  // A dorsal photo is not used yet: a warning (the photo is named, not read).
+  // The side photo given as the top one: a warning (its outline is not the fish's top view).
   const std::string build = "build " + kRecipe + " --photo-dorsal " + kSampleDir + "/photo-lateral.png -o " + out.string() + " --quiet";
   const ProgramRun stdoutOnly = program(build, "2>/dev/null");
   EXPECT_EQ(stdoutOnly.status, 0);
   EXPECT_EQ(stdoutOnly.out, "");
   const ProgramRun stderrOnly = program(build, "2>&1 1>/dev/null");
   EXPECT_EQ(stderrOnly.status, 0);
-  EXPECT_NE(stderrOnly.out.find("warning: the dorsal photo is not used yet"), std::string::npos) << stderrOnly.out;
+  EXPECT_NE(stderrOnly.out.find("the top photo's outline does not match the model's top view"), std::string::npos) << stderrOnly.out;
   fs::remove_all(out);
 }
 

@@ -128,6 +128,36 @@ TEST(SimulateCommand, CameraHeightGivesAPhotoWithParallaxThatTheBuildCorrects) {
   fs::remove_all(out.parent_path());
 }
 
+// --photo-dorsal: the top photo of the undistorted fish beside the lateral one, named in the
+// recipe and described in truth.json; a build of a cast bent 6 mm sideways and 12 % wider
+// corrects it against the top photo, and writes the top photo's table and figure.
+TEST(SimulateCommand, PhotoDorsalGivesATopPhotoThatTheBuildCorrectsAgainst) {
+  const fs::path out = scratch("dorsal");
+  ASSERT_EQ(run("simulate --seed 5 --lateral-bend-mm 6 --width-change 0.12 --photo-dorsal -o \"" + out.string() + "\"",
+                out.string() + ".log"),
+            0)
+      << slurp(out.string() + ".log");
+  EXPECT_TRUE(fs::exists(out / "photo-dorsal.png"));
+  EXPECT_NE(slurp(out / "recipe.toml").find("dorsal = \"photo-dorsal.png\""), std::string::npos);
+  const auto truth = nlohmann::json::parse(slurp(out / "truth.json"));
+  ASSERT_TRUE(truth.contains("photo_dorsal"));
+  EXPECT_EQ(truth["photo_dorsal"]["file"], "photo-dorsal.png");
+  EXPECT_EQ(truth["photo_dorsal"]["view"].get<std::string>().substr(0, 6), "dorsal");
+  EXPECT_EQ(truth["distortions"]["width_change"], 0.12);
+  const fs::path built = out.string() + "-built";
+  ASSERT_EQ(run("build \"" + (out / "recipe.toml").string() + "\" -o \"" + built.string() + "\" --quiet", built.string() + ".log"), 0)
+      << slurp(built.string() + ".log");
+  const auto manifest = nlohmann::json::parse(slurp(built / "manifest.json"));
+  ASSERT_TRUE(manifest.contains("correction_dorsal"));
+  EXPECT_TRUE(manifest["correction_dorsal"]["applied"].get<bool>());
+  EXPECT_GT(manifest["correction_dorsal"]["max_move_mm"].get<double>(), 3.0);
+  EXPECT_NEAR(manifest["correction_dorsal"]["registration"]["scale"].get<double>(), 1.0, 0.01);
+  EXPECT_TRUE(fs::exists(built / "corrections-dorsal.csv"));
+  EXPECT_TRUE(fs::exists(built / "correction-dorsal.png"));
+  EXPECT_NE(slurp(built / "report.html").find("id=\"fig-correction-dorsal\""), std::string::npos);
+  fs::remove_all(out.parent_path());
+}
+
 TEST(SimulateCommand, UnknownSpeciesOrBadOptionIsAnInputErrorAndWritesNothing) {
   const fs::path out = scratch("bad");
   EXPECT_EQ(run("simulate --species eigenmannia -o \"" + out.string() + "\"", out.string() + ".log"), 2);

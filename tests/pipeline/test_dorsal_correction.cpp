@@ -217,6 +217,8 @@ TEST(DorsalCorrection, ASidePhotoGivenAsTheTopOneIsAWarningAndNotApplied) {
   }
   const BodyModel m = build(recipeFromInputs({w.recipe}));
   ASSERT_TRUE(m.dorsalCorrection);
+  std::printf("a side photo as the top one: registration RMS %.3f mm (mirrored %.3f mm), scale %.4f\n",
+              m.dorsalCorrection->registrationRmsMm, m.dorsalCorrection->mirroredRmsMm, m.dorsalCorrection->registrationScale);
   EXPECT_FALSE(m.dorsalCorrection->correction.any());
   bool warned = false;
   for (const auto& warning : m.warnings) warned = warned || warning.message.find("does not match the model's top view") != std::string::npos;
