@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "bodymodel/error.hpp"
+#include "correction_steps.hpp"
 
 namespace bodymodel {
 namespace {
@@ -22,11 +23,6 @@ std::vector<Eigen::Vector2d> railXz(const Geom_BSplineCurve& curve, int samples)
   }
   if (out.front().x() > out.back().x()) std::reverse(out.begin(), out.end());
   return out;
-}
-
-double smoothstep(double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
 }
 
 // The penalized fit (I + λ DᵀD) f = y, D the second differences.
@@ -157,17 +153,15 @@ Point3 CurveCorrection::apply(const Point3& p) const {
 
 namespace {
 
+using detail::Placement;
+using detail::smoothstep;
+
 // Step 1: the profile's stations every step from 0 to L, with the model's edges at each (at the
 // tips the outline's ends: the two rails meet there).
-std::vector<CorrectionStation> modelProfile(const std::vector<Eigen::Vector2d>& model, double L, double step) {
-  const int n = static_cast<int>(std::ceil(L / step - 1e-9)) + 1;
-  std::vector<CorrectionStation> profile(static_cast<std::size_t>(n));
-  std::vector<double> inner;
-  for (int i = 0; i < n; ++i) {
-    profile[static_cast<std::size_t>(i)].xMm = std::min(L, i * step);
-    if (i > 0 && i + 1 < n) inner.push_back(profile[static_cast<std::size_t>(i)].xMm);
-  }
-  const LateralEdges e = edgesAt(model, inner);
+std::vector<CorrectionStation> modelProfile(const std::vector<Eigen::Vector2d>& model, const std::vector<double>& xs) {
+  std::vector<CorrectionStation> profile(xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) profile[i].xMm = xs[i];
+  const LateralEdges e = edgesAt(model, std::vector<double>(xs.begin() + 1, xs.end() - 1));
   std::size_t k = 0;
   for (std::size_t i = 1; i + 1 < profile.size() && !e.x.empty(); ++i) {
     while (k + 1 < e.x.size() && e.x[k] < profile[i].xMm) ++k;
@@ -182,37 +176,21 @@ std::vector<CorrectionStation> modelProfile(const std::vector<Eigen::Vector2d>& 
 
 // Step 2: the photo's edges against the model's over the measured span, smoothed; returns the
 // indices of the measured stations.
-std::vector<std::size_t> measureDifferences(std::vector<CorrectionStation>& profile, const std::vector<Eigen::Vector2d>& model,
-                                            const std::vector<Eigen::Vector2d>& photoOutline, double L, const CorrectionOptions& o) {
-  const double first = o.endMarginFraction * L, last = (1.0 - o.endMarginFraction) * L;
-  std::vector<double> span;
-  for (const CorrectionStation& s : profile)
-    if (s.xMm >= first && s.xMm <= last) span.push_back(s.xMm);
-  const LateralEdges photo = edgesAt(photoOutline, span);
-  const LateralEdges mine = edgesAt(model, photo.x);
-  std::vector<std::size_t> measured;
-  std::vector<double> rawD, rawV;
-  for (std::size_t k = 0, j = 0; k < photo.x.size(); ++k) {
-    while (j < mine.x.size() && mine.x[j] < photo.x[k]) ++j;
-    if (j == mine.x.size() || mine.x[j] != photo.x[k]) continue;
-    measured.push_back(static_cast<std::size_t>(std::lround(photo.x[k] / o.stepMm)));
-    rawD.push_back(photo.dorsalZ[k] - mine.dorsalZ[j]);
-    rawV.push_back(photo.ventralZ[k] - mine.ventralZ[j]);
-  }
-  if (measured.size() < 10) throwGeometryError("the photo's outline does not cover the model's body: no correction measured");
-  // A gap in the measured stations (the outline misses them) would make the spline's steps
-  // uneven: the smoothing runs over the measured values in order, which is what they are.
-  const std::vector<double> smoothD = smoothWithin(rawD, o.photoToleranceMm);
-  const std::vector<double> smoothV = smoothWithin(rawV, o.photoToleranceMm);
-  for (std::size_t k = 0; k < measured.size(); ++k) {
-    CorrectionStation& s = profile[measured[k]];
+std::vector<std::size_t> measureDifferences(std::vector<CorrectionStation>& profile, const std::vector<double>& xs,
+                                            const std::vector<Eigen::Vector2d>& model, const std::vector<Eigen::Vector2d>& photoOutline,
+                                            double L, const CorrectionOptions& o) {
+  const detail::EdgeDifferences d = detail::measureEdgeDifferences(model, photoOutline, xs, o.endMarginFraction * L,
+                                                                   (1.0 - o.endMarginFraction) * L, o.stepMm, o.photoToleranceMm);
+  if (d.stations.size() < 10) throwGeometryError("the photo's outline does not cover the model's body: no correction measured");
+  for (std::size_t k = 0; k < d.stations.size(); ++k) {
+    CorrectionStation& s = profile[d.stations[k]];
     s.measured = true;
-    s.measuredDorsalMm = rawD[k];
-    s.measuredVentralMm = rawV[k];
-    s.dorsalMm = smoothD[k];
-    s.ventralMm = smoothV[k];
+    s.measuredDorsalMm = d.upper[k];
+    s.measuredVentralMm = d.lower[k];
+    s.dorsalMm = d.smoothUpper[k];
+    s.ventralMm = d.smoothLower[k];
   }
-  return measured;
+  return d.stations;
 }
 
 // Step 3: outside the measured span the snout end holds the first value; the tail end
@@ -222,16 +200,10 @@ void extendBeyondTheMeasuredSpan(std::vector<CorrectionStation>& profile, std::s
     profile[i].dorsalMm = profile[i0].dorsalMm;
     profile[i].ventralMm = profile[i0].ventralMm;
   }
-  double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
-  const double from = profile[i1].xMm - 0.05 * L;
-  for (std::size_t i = i0; i <= i1; ++i) {
-    const CorrectionStation& s = profile[i];
-    if (!s.measured || s.xMm < from) continue;
-    const double y = 0.5 * (s.dorsalMm + s.ventralMm);
-    sx += s.xMm, sy += y, sxx += s.xMm * s.xMm, sxy += s.xMm * y, ++cnt;
-  }
-  const double det = cnt * sxx - sx * sx;
-  const double slope = cnt > 2 && det > 0 ? (cnt * sxy - sx * sy) / det : 0.0;
+  std::vector<double> xs, mean;
+  std::vector<bool> measured;
+  for (const CorrectionStation& s : profile) xs.push_back(s.xMm), mean.push_back(0.5 * (s.dorsalMm + s.ventralMm)), measured.push_back(s.measured);
+  const double slope = detail::tailSlope(xs, mean, measured, i0, i1, profile[i1].xMm - 0.05 * L);
   for (std::size_t i = i1 + 1; i < profile.size(); ++i) {
     const double dx = profile[i].xMm - profile[i1].xMm;
     profile[i].dorsalMm = profile[i1].dorsalMm + slope * dx;
@@ -239,34 +211,10 @@ void extendBeyondTheMeasuredSpan(std::vector<CorrectionStation>& profile, std::s
   }
 }
 
-// Step 4: the placement's uncertainty, from a line fitted to the dorsal rail's digitized points
-// over the head, each off by the digitizer's accuracy per axis (curveTolerance/√3).
-struct Placement {
-  double centreMm = 0.0;  // the fit's centre along x
-  double offsetMm = 0.0;  // its offset's uncertainty there
-  double tilt = 0.0;      // its tilt's, radians
-};
-
-Placement placementUncertainty(const CurveSet& curves, double L, const CorrectionOptions& o) {
-  std::vector<double> xa;
-  for (const DigitizedPoint& p : curves.dorsalRail.points)
-    if (p.position.x() >= o.anchorStartFraction * L && p.position.x() <= o.anchorEndFraction * L) xa.push_back(p.position.x());
-  Placement out;
-  if (xa.size() < 3) return out;
-  const double sigma = o.curveToleranceMm / std::sqrt(3.0);
-  for (double x : xa) out.centreMm += x;
-  out.centreMm /= static_cast<double>(xa.size());
-  double sxx = 0.0;
-  for (double x : xa) sxx += (x - out.centreMm) * (x - out.centreMm);
-  out.tilt = o.gaugeSigmas * sigma / std::sqrt(sxx);
-  out.offsetMm = o.gaugeSigmas * sigma / std::sqrt(static_cast<double>(xa.size()));
-  return out;
-}
-
-// Step 5: the gate, none within the tolerance and all beyond twice it.
+// Step 4: the gate, none within the tolerance and all beyond twice it.
 void gate(CurveCorrection& c, const Placement& placement) {
   for (CorrectionStation& s : c.profile) {
-    const double t = std::hypot(c.toleranceMm, placement.offsetMm + placement.tilt * std::abs(s.xMm - placement.centreMm));
+    const double t = placement.toleranceAt(s.xMm, c.toleranceMm);
     s.toleranceMm = t;
     auto share = [t](double d) { return t > 0.0 ? smoothstep((std::abs(d) - t) / t) : 1.0; };
     s.dorsalMm *= share(s.dorsalMm);
@@ -287,10 +235,15 @@ CurveCorrection computeCorrection(const CurveSet& curves, const std::vector<Eige
   out.toleranceMm = std::hypot(options.photoToleranceMm, options.curveToleranceMm);
   out.stepMm = options.stepMm;
   const std::vector<Eigen::Vector2d> model = lateralOutline(curves);
-  out.profile = modelProfile(model, L, options.stepMm);
-  const std::vector<std::size_t> measured = measureDifferences(out.profile, model, photoOutline, L, options);
+  const std::vector<double> xs = detail::correctionStations(L, options.stepMm);
+  out.profile = modelProfile(model, xs);
+  const std::vector<std::size_t> measured = measureDifferences(out.profile, xs, model, photoOutline, L, options);
   extendBeyondTheMeasuredSpan(out.profile, measured.front(), measured.back(), L);
-  const Placement placement = placementUncertainty(curves, L, options);
+  // The placement is held on the head's dorsal edge: the dorsal rail's points there.
+  std::vector<double> anchor;
+  for (const DigitizedPoint& p : curves.dorsalRail.points)
+    if (p.position.x() >= options.anchorStartFraction * L && p.position.x() <= options.anchorEndFraction * L) anchor.push_back(p.position.x());
+  const Placement placement = detail::placementUncertainty(anchor, options);
   out.tiltUncertainty = placement.tilt;
   gate(out, placement);
   return out;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "bodymodel/error.hpp"
+#include "correction_steps.hpp"
 #include "sweep_steps.hpp"
 
 namespace bodymodel {
@@ -13,10 +14,7 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
-double smoothstep(double t) {
-  t = std::clamp(t, 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
-}
+using detail::smoothstep;
 
 // The swept grid of the curves (the sweep's steps 1–3): the rings the surface is fitted to.
 detail::SweptGrid sweptGrid(const CurveSet& curves, const SweepOptions& sweep) {
@@ -170,6 +168,122 @@ Point3 WidthCorrection::apply(const Point3& p) const {
           p.z()};
 }
 
+namespace {
+
+// Step 1: the profile's stations with the model's top-view edges at each (at the tips the
+// poles: both edges meet there).
+std::vector<WidthStation> topProfile(const std::vector<Eigen::Vector2d>& model, const std::vector<double>& xs) {
+  std::vector<WidthStation> profile(xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) profile[i].xMm = xs[i];
+  const LateralEdges e = edgesAt(model, xs);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < xs.size() && !e.x.empty(); ++i) {
+    while (k + 1 < e.x.size() && e.x[k] < xs[i]) ++k;
+    profile[i].modelRightY = e.dorsalZ[k];
+    profile[i].modelLeftY = e.ventralZ[k];
+  }
+  const Eigen::Vector2d& snout = model.front();
+  const auto tail = std::max_element(model.begin(), model.end(), [](const auto& a, const auto& b) { return a.x() < b.x(); });
+  profile.front().modelRightY = profile.front().modelLeftY = snout.y();
+  profile.back().modelRightY = profile.back().modelLeftY = tail->y();
+  return profile;
+}
+
+// What the edges say, as the midline's move m = (Δr + Δl)/2 (a bend) and the half-width's
+// change w = (Δr − Δl)/2: each is gated on its own, so that the two edges' gates, opening at
+// different stations, do not make a bend out of a width change.
+struct TopDifferences {
+  std::vector<double> bend, halfWidth;
+  std::size_t i0 = 0, i1 = 0;  // the measured span
+  double tailSlope = 0.0;      // the bend's line past it
+};
+
+// Step 2: the photo's edges against the model's, then the bend held at the snout end and
+// continued along the line through the last 5 % of the body at the tail end (a bend grows
+// toward the tail tip); the width scale is held from the nearest measured station (step 4).
+TopDifferences measureTop(WidthCorrection& out, const std::vector<double>& xs, const std::vector<Eigen::Vector2d>& model,
+                          const std::vector<Eigen::Vector2d>& photoOutline, double L, double measureToMm, const CorrectionOptions& o) {
+  const detail::EdgeDifferences d =
+      detail::measureEdgeDifferences(model, photoOutline, xs, o.endMarginFraction * L,
+                                     std::min((1.0 - o.endMarginFraction) * L, measureToMm), o.stepMm, o.photoToleranceMm);
+  if (d.stations.size() < 10) throwGeometryError("the top photo's outline does not cover the model's body: no correction measured");
+  TopDifferences t;
+  t.bend.assign(out.profile.size(), 0.0);
+  t.halfWidth.assign(out.profile.size(), 0.0);
+  std::vector<bool> measured(out.profile.size(), false);
+  for (std::size_t k = 0; k < d.stations.size(); ++k) {
+    const std::size_t i = d.stations[k];
+    WidthStation& s = out.profile[i];
+    s.measured = measured[i] = true;
+    s.measuredRightMm = d.upper[k];
+    s.measuredLeftMm = d.lower[k];
+    t.bend[i] = 0.5 * (d.smoothUpper[k] + d.smoothLower[k]);
+    t.halfWidth[i] = 0.5 * (d.smoothUpper[k] - d.smoothLower[k]);
+  }
+  t.i0 = d.stations.front(), t.i1 = d.stations.back();
+  for (std::size_t i = 0; i < t.i0; ++i) t.bend[i] = t.bend[t.i0];
+  t.tailSlope = detail::tailSlope(xs, t.bend, measured, t.i0, t.i1, out.profile[t.i1].xMm - 0.05 * L);
+  for (std::size_t i = t.i1 + 1; i < out.profile.size(); ++i) t.bend[i] = t.bend[t.i1] + t.tailSlope * (out.profile[i].xMm - out.profile[t.i1].xMm);
+  return t;
+}
+
+// Step 4: the bend and the width change as applied (gated by lobes), the width scale about the
+// model's smoothed midline, held past the measured span (the tips are too narrow to measure it),
+// and the midline's move that, with the scale about it, takes both edges to the photo's.
+void applyGates(WidthCorrection& out, const TopDifferences& t, const std::vector<double>& share, const std::vector<double>& widthShare,
+                const std::vector<double>& centres) {
+  for (std::size_t i = 0; i < out.profile.size(); ++i) {
+    WidthStation& s = out.profile[i];
+    const double m = t.bend[i] * share[i];
+    const double w = t.halfWidth[i] * widthShare[i];
+    s.midlineMm = centres[i];
+    const double width = s.modelRightY - s.modelLeftY;
+    s.widthScale = width > 1e-6 ? 1.0 + 2.0 * w / width : 1.0;
+    s.rightMm = m + w;
+    s.leftMm = m - w;
+  }
+  for (std::size_t i = 0; i < out.profile.size(); ++i) {
+    WidthStation& s = out.profile[i];
+    if (i >= t.i0 && i <= t.i1) continue;
+    s.widthScale = out.profile[i < t.i0 ? t.i0 : t.i1].widthScale;
+    const double w = 0.5 * (s.widthScale - 1.0) * (s.modelRightY - s.modelLeftY), m = 0.5 * (s.rightMm + s.leftMm);
+    s.rightMm = m + w;
+    s.leftMm = m - w;
+  }
+  for (WidthStation& s : out.profile) {
+    s.applied = s.rightMm != 0.0 || s.leftMm != 0.0;
+    s.midlineOffsetMm = s.applied ? s.modelRightY + s.rightMm - s.midlineMm - s.widthScale * (s.modelRightY - s.midlineMm) : 0.0;
+    out.maxMoveMm = std::max({out.maxMoveMm, std::abs(s.rightMm), std::abs(s.leftMm)});
+  }
+}
+
+// Step 5: the lean of the model's midline and the turn back: by the bend's slope (smoothed,
+// before the gate) times the gate's share, so that the gate's opening does not steepen it.
+// Slopes over ±2 mm; past the measured span both are held (the midline runs into the tips there).
+void leanAndTurn(WidthCorrection& out, const TopDifferences& t, const std::vector<double>& share, const std::vector<double>& centres) {
+  const std::size_t reach = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(2.0 / out.stepMm)));
+  for (std::size_t i = t.i0; i <= t.i1; ++i) {
+    const std::size_t a = i >= t.i0 + reach ? i - reach : t.i0, b = std::min(i + reach, t.i1);
+    const double dx = out.profile[b].xMm - out.profile[a].xMm;
+    if (!(dx > 0.0)) continue;
+    const double lean = (centres[b] - centres[a]) / dx;
+    const double bendSlope = share[i] * (t.bend[b] - t.bend[a]) / dx;
+    WidthStation& s = out.profile[i];
+    s.leanDeg = std::atan(lean) * kRadToDeg;
+    s.tiltDeg = bendSlope == 0.0 ? 0.0 : (std::atan(lean + bendSlope) - std::atan(lean)) * kRadToDeg;
+  }
+  for (std::size_t i = 0; i < out.profile.size(); ++i) {
+    if (i >= t.i0 && i <= t.i1) continue;
+    const WidthStation& held = out.profile[i < t.i0 ? t.i0 : t.i1];
+    out.profile[i].leanDeg = held.leanDeg;
+    out.profile[i].tiltDeg = i < t.i0 ? held.tiltDeg : (std::atan(std::tan(held.leanDeg / kRadToDeg) + share[i] * t.tailSlope) -
+                                                        held.leanDeg / kRadToDeg) * kRadToDeg;
+  }
+  for (const WidthStation& s : out.profile) out.maxTiltDeg = std::max(out.maxTiltDeg, std::abs(s.tiltDeg));
+}
+
+}  // namespace
+
 WidthCorrection computeWidthCorrection(const CurveSet& curves, const std::vector<Eigen::Vector2d>& photoOutline,
                                        const CorrectionOptions& options, const SweepOptions& sweep, double measureToMm) {
   const double L = curves.bodyLengthMm;
@@ -178,158 +292,27 @@ WidthCorrection computeWidthCorrection(const CurveSet& curves, const std::vector
   out.photoToleranceMm = options.photoToleranceMm;
   out.toleranceMm = std::hypot(options.photoToleranceMm, options.curveToleranceMm);
   out.stepMm = options.stepMm;
-  const int n = static_cast<int>(std::ceil(L / options.stepMm - 1e-9)) + 1;
-  std::vector<double> xs;
-  for (int i = 0; i < n; ++i) xs.push_back(std::min(L, i * options.stepMm));
-  out.profile.resize(xs.size());
-  for (std::size_t i = 0; i < xs.size(); ++i) out.profile[i].xMm = xs[i];
-
-  // The model's edges everywhere (at the tips the poles: both edges meet there).
+  const std::vector<double> xs = detail::correctionStations(L, options.stepMm);
   const std::vector<Eigen::Vector2d> model = dorsalProjection(curves, sweep);
-  {
-    const LateralEdges e = edgesAt(model, xs);
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < xs.size() && !e.x.empty(); ++i) {
-      while (k + 1 < e.x.size() && e.x[k] < xs[i]) ++k;
-      out.profile[i].modelRightY = e.dorsalZ[k];
-      out.profile[i].modelLeftY = e.ventralZ[k];
-    }
-    const Eigen::Vector2d& snout = model.front();
-    const std::size_t tailAt = static_cast<std::size_t>(std::max_element(model.begin(), model.end(), [](const auto& a, const auto& b) {
-                                                          return a.x() < b.x();
-                                                        }) - model.begin());
-    out.profile.front().modelRightY = out.profile.front().modelLeftY = snout.y();
-    out.profile.back().modelRightY = out.profile.back().modelLeftY = model[tailAt].y();
-  }
-
-  // The photo's edges over the measured span.
-  const double first = options.endMarginFraction * L, last = std::min((1.0 - options.endMarginFraction) * L, measureToMm);
-  std::vector<std::size_t> measured;
-  std::vector<double> rawR, rawL;
-  {
-    std::vector<double> span;
-    for (double x : xs)
-      if (x >= first && x <= last) span.push_back(x);
-    const LateralEdges photo = edgesAt(photoOutline, span);
-    const LateralEdges mine = edgesAt(model, photo.x);
-    for (std::size_t k = 0, j = 0; k < photo.x.size(); ++k) {
-      while (j < mine.x.size() && mine.x[j] < photo.x[k]) ++j;
-      if (j == mine.x.size() || mine.x[j] != photo.x[k]) continue;
-      measured.push_back(static_cast<std::size_t>(std::lround(photo.x[k] / options.stepMm)));
-      rawR.push_back(photo.dorsalZ[k] - mine.dorsalZ[j]);
-      rawL.push_back(photo.ventralZ[k] - mine.ventralZ[j]);
-    }
-  }
-  if (measured.size() < 10) throwGeometryError("the top photo's outline does not cover the model's body: no correction measured");
-  const std::vector<double> smoothR = smoothWithin(rawR, options.photoToleranceMm);
-  const std::vector<double> smoothL = smoothWithin(rawL, options.photoToleranceMm);
-  // What the edges say, as the midline's move m = (Δr + Δl)/2 (a bend) and the half-width's
-  // change w = (Δr − Δl)/2: each is gated on its own, so that the two edges' gates, opening at
-  // different stations, do not make a bend out of a width change.
-  std::vector<double> bend(out.profile.size(), 0.0), halfWidth(out.profile.size(), 0.0);
-  for (std::size_t k = 0; k < measured.size(); ++k) {
-    WidthStation& s = out.profile[measured[k]];
-    s.measured = true;
-    s.measuredRightMm = rawR[k];
-    s.measuredLeftMm = rawL[k];
-    bend[measured[k]] = 0.5 * (smoothR[k] + smoothL[k]);
-    halfWidth[measured[k]] = 0.5 * (smoothR[k] - smoothL[k]);
-  }
-  // Outside the measured span: the snout end holds the first bend, the tail end continues the
-  // line through the last 5 % of the body (a bend grows toward the tail tip); the width scale
-  // is held from the nearest measured station (below).
-  const std::size_t i0 = measured.front(), i1 = measured.back();
-  for (std::size_t i = 0; i < i0; ++i) bend[i] = bend[i0];
-  double tailSlope = 0.0;
-  {
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
-    const double from = out.profile[i1].xMm - 0.05 * L;
-    for (std::size_t i = i0; i <= i1; ++i) {
-      const WidthStation& s = out.profile[i];
-      if (!s.measured || s.xMm < from) continue;
-      sx += s.xMm, sy += bend[i], sxx += s.xMm * s.xMm, sxy += s.xMm * bend[i], ++cnt;
-    }
-    const double det = cnt * sxx - sx * sx;
-    tailSlope = cnt > 2 && det > 0 ? (cnt * sxy - sx * sy) / det : 0.0;
-    for (std::size_t i = i1 + 1; i < out.profile.size(); ++i) bend[i] = bend[i1] + tailSlope * (out.profile[i].xMm - out.profile[i1].xMm);
-  }
-  // The placement's uncertainty: the top view is held on the head, whose midline in y both
-  // rails carry: a line fitted to their digitized points there, each off by the digitizer's
-  // accuracy per axis (curveTolerance/√3).
-  double centre = 0.0, offsetSigma = 0.0;
-  {
-    std::vector<double> xa;
-    for (const FairedCurve* rail : {&curves.dorsalRail, &curves.ventralRail})
-      for (const DigitizedPoint& p : rail->points)
-        if (p.position.x() >= options.anchorStartFraction * L && p.position.x() <= options.anchorEndFraction * L)
-          xa.push_back(p.position.x());
-    const double sigma = options.curveToleranceMm / std::sqrt(3.0);
-    if (xa.size() >= 3) {
-      for (double x : xa) centre += x;
-      centre /= static_cast<double>(xa.size());
-      double sxx = 0.0;
-      for (double x : xa) sxx += (x - centre) * (x - centre);
-      out.tiltUncertainty = options.gaugeSigmas * sigma / std::sqrt(sxx);
-      offsetSigma = options.gaugeSigmas * sigma / std::sqrt(static_cast<double>(xa.size()));
-    }
-  }
-  // The midline, smoothed (its direction is the sections' lean).
-  std::vector<double> centres;
+  out.profile = topProfile(model, xs);
+  const TopDifferences t = measureTop(out, xs, model, photoOutline, L, measureToMm, options);
+  // Step 3: the placement's uncertainty: the top view is held on the head, whose midline in y
+  // both rails carry.
+  std::vector<double> anchor;
+  for (const FairedCurve* rail : {&curves.dorsalRail, &curves.ventralRail})
+    for (const DigitizedPoint& p : rail->points)
+      if (p.position.x() >= options.anchorStartFraction * L && p.position.x() <= options.anchorEndFraction * L) anchor.push_back(p.position.x());
+  const detail::Placement placement = detail::placementUncertainty(anchor, options);
+  out.tiltUncertainty = placement.tilt;
+  // The midline, smoothed (its direction is the sections' lean); the gate (lobeShares) for the
+  // bend and the width each.
+  std::vector<double> centres, tolerances;
   for (const WidthStation& s : out.profile) centres.push_back(0.5 * (s.modelRightY + s.modelLeftY));
   centres = smoothWithin(centres, 0.25 * options.photoToleranceMm);
-  // The gate (lobeShares), for the bend and the width each.
-  std::vector<double> tolerances;
-  for (const WidthStation& s : out.profile)
-    tolerances.push_back(std::hypot(out.toleranceMm, offsetSigma + out.tiltUncertainty * std::abs(s.xMm - centre)));
-  const std::vector<double> share = lobeShares(bend, tolerances), widthShare = lobeShares(halfWidth, tolerances);
-  for (std::size_t i = 0; i < out.profile.size(); ++i) {
-    WidthStation& s = out.profile[i];
-    s.toleranceMm = tolerances[i];
-    const double m = bend[i] * share[i];
-    const double w = halfWidth[i] * widthShare[i];
-    s.midlineMm = centres[i];
-    const double width = s.modelRightY - s.modelLeftY;
-    s.widthScale = width > 1e-6 ? 1.0 + 2.0 * w / width : 1.0;
-    s.rightMm = m + w;
-    s.leftMm = m - w;
-  }
-  // The width scale held beyond the measured span (the tips are too narrow to measure it).
-  for (std::size_t i = 0; i < out.profile.size(); ++i) {
-    WidthStation& s = out.profile[i];
-    if (i >= i0 && i <= i1) continue;
-    s.widthScale = out.profile[i < i0 ? i0 : i1].widthScale;
-    const double w = 0.5 * (s.widthScale - 1.0) * (s.modelRightY - s.modelLeftY), m = 0.5 * (s.rightMm + s.leftMm);
-    s.rightMm = m + w;
-    s.leftMm = m - w;
-  }
-  for (WidthStation& s : out.profile) {
-    // The midline's move that, with the scale about it, takes both edges to the photo's.
-    s.applied = s.rightMm != 0.0 || s.leftMm != 0.0;
-    s.midlineOffsetMm = s.applied ? s.modelRightY + s.rightMm - s.midlineMm - s.widthScale * (s.modelRightY - s.midlineMm) : 0.0;
-    out.maxMoveMm = std::max({out.maxMoveMm, std::abs(s.rightMm), std::abs(s.leftMm)});
-  }
-  // The lean of the model's midline and the turn back: by the bend's slope (smoothed, before
-  // the gate) times the gate's share, so that the gate's opening does not steepen it. Slopes
-  // over ±2 mm; past the measured span both are held (the midline runs into the tips there).
-  const std::size_t reach = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(2.0 / options.stepMm)));
-  for (std::size_t i = i0; i <= i1; ++i) {
-    const std::size_t a = i >= i0 + reach ? i - reach : i0, b = std::min(i + reach, i1);
-    const double dx = out.profile[b].xMm - out.profile[a].xMm;
-    if (!(dx > 0.0)) continue;
-    const double lean = (centres[b] - centres[a]) / dx;
-    const double bendSlope = share[i] * (bend[b] - bend[a]) / dx;
-    WidthStation& s = out.profile[i];
-    s.leanDeg = std::atan(lean) * kRadToDeg;
-    s.tiltDeg = bendSlope == 0.0 ? 0.0 : (std::atan(lean + bendSlope) - std::atan(lean)) * kRadToDeg;
-  }
-  for (std::size_t i = 0; i < out.profile.size(); ++i) {
-    if (i >= i0 && i <= i1) continue;
-    const WidthStation& held = out.profile[i < i0 ? i0 : i1];
-    out.profile[i].leanDeg = held.leanDeg;
-    out.profile[i].tiltDeg = i < i0 ? held.tiltDeg : (std::atan(std::tan(held.leanDeg / kRadToDeg) + share[i] * tailSlope) -
-                                                      held.leanDeg / kRadToDeg) * kRadToDeg;
-  }
-  for (const WidthStation& s : out.profile) out.maxTiltDeg = std::max(out.maxTiltDeg, std::abs(s.tiltDeg));
+  for (WidthStation& s : out.profile) tolerances.push_back(s.toleranceMm = placement.toleranceAt(s.xMm, out.toleranceMm));
+  const std::vector<double> share = lobeShares(t.bend, tolerances), widthShare = lobeShares(t.halfWidth, tolerances);
+  applyGates(out, t, share, widthShare, centres);
+  leanAndTurn(out, t, share, centres);
   return out;
 }
 

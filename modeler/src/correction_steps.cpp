@@ -1,0 +1,69 @@
+#include "correction_steps.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bodymodel::detail {
+
+std::vector<double> correctionStations(double L, double step) {
+  const int n = static_cast<int>(std::ceil(L / step - 1e-9)) + 1;
+  std::vector<double> xs;
+  for (int i = 0; i < n; ++i) xs.push_back(std::min(L, i * step));
+  return xs;
+}
+
+EdgeDifferences measureEdgeDifferences(const std::vector<Eigen::Vector2d>& model, const std::vector<Eigen::Vector2d>& photo,
+                                       const std::vector<double>& stations, double first, double last, double step,
+                                       double tolerance) {
+  std::vector<double> span;
+  for (double x : stations)
+    if (x >= first && x <= last) span.push_back(x);
+  const LateralEdges seen = edgesAt(photo, span);
+  const LateralEdges mine = edgesAt(model, seen.x);
+  EdgeDifferences out;
+  for (std::size_t k = 0, j = 0; k < seen.x.size(); ++k) {
+    while (j < mine.x.size() && mine.x[j] < seen.x[k]) ++j;
+    if (j == mine.x.size() || mine.x[j] != seen.x[k]) continue;
+    out.stations.push_back(static_cast<std::size_t>(std::lround(seen.x[k] / step)));
+    out.upper.push_back(seen.dorsalZ[k] - mine.dorsalZ[j]);
+    out.lower.push_back(seen.ventralZ[k] - mine.ventralZ[j]);
+  }
+  // A gap in the measured stations (the outline misses them) would make the spline's steps
+  // uneven: the smoothing runs over the measured values in order, which is what they are.
+  out.smoothUpper = smoothWithin(out.upper, tolerance);
+  out.smoothLower = smoothWithin(out.lower, tolerance);
+  return out;
+}
+
+double tailSlope(const std::vector<double>& xs, const std::vector<double>& values, const std::vector<bool>& measured, std::size_t i0,
+                 std::size_t i1, double from) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
+  for (std::size_t i = i0; i <= i1; ++i) {
+    if (!measured[i] || xs[i] < from) continue;
+    sx += xs[i], sy += values[i], sxx += xs[i] * xs[i], sxy += xs[i] * values[i], ++cnt;
+  }
+  const double det = cnt * sxx - sx * sx;
+  return cnt > 2 && det > 0 ? (cnt * sxy - sx * sy) / det : 0.0;
+}
+
+double Placement::toleranceAt(double x, double base) const { return std::hypot(base, offsetMm + tilt * std::abs(x - centreMm)); }
+
+Placement placementUncertainty(const std::vector<double>& anchorXs, const CorrectionOptions& o) {
+  Placement out;
+  if (anchorXs.size() < 3) return out;
+  const double sigma = o.curveToleranceMm / std::sqrt(3.0);
+  for (double x : anchorXs) out.centreMm += x;
+  out.centreMm /= static_cast<double>(anchorXs.size());
+  double sxx = 0.0;
+  for (double x : anchorXs) sxx += (x - out.centreMm) * (x - out.centreMm);
+  out.tilt = o.gaugeSigmas * sigma / std::sqrt(sxx);
+  out.offsetMm = o.gaugeSigmas * sigma / std::sqrt(static_cast<double>(anchorXs.size()));
+  return out;
+}
+
+double smoothstep(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+}  // namespace bodymodel::detail

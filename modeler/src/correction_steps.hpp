@@ -1,0 +1,47 @@
+#pragma once
+// Steps the corrections against the lateral and the top photo share (photo_correction.cpp,
+// width_correction.cpp): the photo's edges against the model's at stations along the body, the
+// line a bend continues along past the measured span, and the uncertainty of the photo's
+// placement held on the head. Private to the modeler.
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "bodymodel/photo_correction.hpp"
+
+namespace bodymodel::detail {
+
+// Stations every `step` from 0 to L (the last one at L).
+std::vector<double> correctionStations(double L, double step);
+
+// The photo's edges against the model's (photo − model; "upper" the larger coordinate of an
+// edgesAt pair, "lower" the smaller) at the stations within [first, last] that both outlines
+// reach, each smoothed within `tolerance` along the body (smoothWithin).
+struct EdgeDifferences {
+  std::vector<std::size_t> stations;  // indices into the stations given
+  std::vector<double> upper, lower;   // as measured
+  std::vector<double> smoothUpper, smoothLower;
+};
+EdgeDifferences measureEdgeDifferences(const std::vector<Eigen::Vector2d>& model, const std::vector<Eigen::Vector2d>& photo,
+                                       const std::vector<double>& stations, double first, double last, double step,
+                                       double tolerance);
+
+// The slope of the line fitted to values[i] at xs[i] for the measured i from `from` mm on, up to
+// i1 (0 with fewer than three): a bend continues along it past the measured span.
+double tailSlope(const std::vector<double>& xs, const std::vector<double>& values, const std::vector<bool>& measured, std::size_t i0,
+                 std::size_t i1, double from);
+
+// The placement's uncertainty: a line fitted to the digitized points at `anchorXs` (on the head),
+// each off by the digitizer's accuracy per axis (curveTolerance/√3), counted at gaugeSigmas
+// standard errors. The tolerance at station x grows with the distance from its centre.
+struct Placement {
+  double centreMm = 0.0;  // the fit's centre along x
+  double offsetMm = 0.0;  // its offset's uncertainty there
+  double tilt = 0.0;      // its tilt's, radians
+  double toleranceAt(double x, double base) const;
+};
+Placement placementUncertainty(const std::vector<double>& anchorXs, const CorrectionOptions& options);
+
+double smoothstep(double t);
+
+}  // namespace bodymodel::detail
