@@ -63,16 +63,20 @@ Image decodePhoto(std::string_view bytes, const std::string& name) {
     case CV_32F: image.bitDepth = 32, scale = 1.0; break;
     default: fail(name, "unsupported sample type: expected 8 or 16 bit integers or 32-bit floating point");
   }
-  cv::Mat values;
-  decoded.convertTo(values, CV_32F, scale);
-  if (values.channels() == 4) cv::cvtColor(values, values, cv::COLOR_RGBA2RGB);
-  if (values.channels() == 2) {  // grey + alpha
-    std::vector<cv::Mat> planes;
-    cv::split(values, planes);
-    values = planes[0];
+  // The grey levels are written straight into the image's buffer (a copy element by element
+  // took three times as long as decoding the sample's photo).
+  image.grey.resize(static_cast<std::size_t>(decoded.cols) * static_cast<std::size_t>(decoded.rows));
+  cv::Mat grey(decoded.rows, decoded.cols, CV_32F, image.grey.data());
+  if (decoded.channels() == 1) {
+    decoded.convertTo(grey, CV_32F, scale);
+  } else {
+    cv::Mat values;
+    decoded.convertTo(values, CV_32F, scale);
+    if (values.channels() == 4) cv::cvtColor(values, values, cv::COLOR_RGBA2RGB);
+    if (values.channels() == 2) cv::extractChannel(values, grey, 0);  // grey + alpha
+    else cv::cvtColor(values, grey, cv::COLOR_RGB2GRAY);
   }
-  if (values.channels() == 3) cv::cvtColor(values, values, cv::COLOR_RGB2GRAY);
-  image.grey.assign(values.begin<float>(), values.end<float>());
+  CV_Assert(grey.data == reinterpret_cast<uchar*>(image.grey.data()));  // written in place, not reallocated
   return image;
 }
 
