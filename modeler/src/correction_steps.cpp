@@ -1,5 +1,6 @@
 #include "correction_steps.hpp"
 
+#include <Geom_BSplineCurve.hxx>
 #include <algorithm>
 #include <cmath>
 
@@ -59,6 +60,31 @@ Placement placementUncertainty(const std::vector<double>& anchorXs, const Correc
   out.tilt = o.gaugeSigmas * sigma / std::sqrt(sxx);
   out.offsetMm = o.gaugeSigmas * sigma / std::sqrt(static_cast<double>(anchorXs.size()));
   return out;
+}
+
+void moveCurves(CurveSet& curves, const std::function<Point3(const Point3&)>& map) {
+  auto move = [&](FairedCurve& c) {
+    for (DigitizedPoint& p : c.points) p.position = map(p.position);
+    if (!c.curve.IsNull()) {
+      Handle(Geom_BSplineCurve) copy = Handle(Geom_BSplineCurve)::DownCast(c.curve->Copy());  // the set's copies share it
+      for (int i = 1; i <= copy->NbPoles(); ++i) {
+        const gp_Pnt q = copy->Pole(i);
+        const Point3 moved = map({q.X(), q.Y(), q.Z()});
+        copy->SetPole(i, gp_Pnt(moved.x(), moved.y(), moved.z()));
+      }
+      c.curve = copy;
+    }
+  };
+  move(curves.dorsalRail);
+  move(curves.ventralRail);
+  for (FairedCurve& s : curves.sections) {
+    move(s);
+    s.dorsal.point = map(s.dorsal.point);
+    s.ventral.point = map(s.ventral.point);
+  }
+  const Point3 snout(0.0, 0.0, 0.0), tail(curves.bodyLengthMm, 0.0, 0.0);
+  curves.snoutTipShift = map(snout + curves.snoutTipShift) - snout;
+  curves.tailTipShift = map(tail + curves.tailTipShift) - tail;
 }
 
 double smoothstep(double t) {

@@ -5,6 +5,7 @@
 // placement held on the head. Private to the modeler.
 #include <Eigen/Core>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "bodymodel/photo_correction.hpp"
@@ -43,5 +44,9 @@ struct Placement {
 Placement placementUncertainty(const std::vector<double>& anchorXs, const CorrectionOptions& options);
 
 double smoothstep(double t);
+
+// Moves every point of the rails and sections, their faired curves (their poles), the sections'
+// rail contacts and the tips by `map`; names, roles and source lines stay.
+void moveCurves(CurveSet& curves, const std::function<Point3(const Point3&)>& map);
 
 }  // namespace bodymodel::detail

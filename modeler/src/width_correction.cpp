@@ -318,28 +318,7 @@ WidthCorrection computeWidthCorrection(const CurveSet& curves, const std::vector
 
 void applyWidthCorrection(CurveSet& curves, const WidthCorrection& correction) {
   if (!correction.any()) return;
-  auto move = [&](FairedCurve& c) {
-    for (DigitizedPoint& p : c.points) p.position = correction.apply(p.position);
-    if (!c.curve.IsNull()) {
-      Handle(Geom_BSplineCurve) copy = Handle(Geom_BSplineCurve)::DownCast(c.curve->Copy());  // the set's copies share it
-      for (int i = 1; i <= copy->NbPoles(); ++i) {
-        const gp_Pnt q = copy->Pole(i);
-        const Point3 moved = correction.apply({q.X(), q.Y(), q.Z()});
-        copy->SetPole(i, gp_Pnt(moved.x(), moved.y(), moved.z()));
-      }
-      c.curve = copy;
-    }
-  };
-  move(curves.dorsalRail);
-  move(curves.ventralRail);
-  for (FairedCurve& s : curves.sections) {
-    move(s);
-    s.dorsal.point = correction.apply(s.dorsal.point);
-    s.ventral.point = correction.apply(s.ventral.point);
-  }
-  const Point3 snout(0.0, 0.0, 0.0), tail(curves.bodyLengthMm, 0.0, 0.0);
-  curves.snoutTipShift = correction.apply(snout + curves.snoutTipShift) - snout;
-  curves.tailTipShift = correction.apply(tail + curves.tailTipShift) - tail;
+  detail::moveCurves(curves, [&correction](const Point3& p) { return correction.apply(p); });
 }
 
 }  // namespace bodymodel

@@ -142,6 +142,34 @@ std::string correctionFigure(const LateralPhotoView& view, const FigureInputs& f
       .png;
 }
 
+// What every photo's correction reports of its registration, calibration and silhouette, and
+// the recipe's camera; the grid spacing checked against the body length, and a warning when the
+// lengths differ by more than kLengthWarningFraction. Sets the options' tolerances (model mm).
+template <class Correction>
+void recordRegistration(Correction& c, CorrectionOptions& options, const std::string& name, const char* photoWord,
+                        const Recipe& recipe, const photo::Registration& registration, const photo::GridCalibration& calibration,
+                        double L, Warnings& warnings) {
+  photo::checkGridSpacing(name, recipe.photos.gridMm, registration.photoLengthMm, L);
+  if (std::abs(registration.scale - 1.0) > kLengthWarningFraction)
+    warnings.push_back({{name, 0, 0}, fmt::format("the fish is {:.2f} mm long on the {} and the specimen {:.2f} mm: they differ "
+                                                  "by {:.1f} %, more than {:.0f} % (shrinkage of the cast, the wrong grid spacing, or "
+                                                  "parallax); the photo is scaled to the specimen",
+                                                  registration.photoLengthMm, photoWord, L, 100.0 * (registration.scale - 1.0),
+                                                  100.0 * kLengthWarningFraction)});
+  c.photo = name;
+  c.registrationScale = registration.scale;
+  c.registrationRmsMm = registration.rmsMm;
+  c.mirroredRmsMm = registration.mirroredRmsMm;
+  c.photoLengthMm = registration.photoLengthMm;
+  c.calibrationRmsMm = calibration.rmsMm;
+  c.silhouetteAccuracyMm = kSilhouetteAccuracyPx / calibration.pxPerMm;
+  options.photoToleranceMm = std::hypot(c.calibrationRmsMm, c.silhouetteAccuracyMm) / registration.scale;
+  options.curveToleranceMm = recipe.curves.digitizerToleranceMm;
+  c.cameraHeightMm = recipe.photos.cameraHeightMm;
+  c.liftMm = recipe.photos.liftMm;
+  c.applied = recipe.photos.correct;
+}
+
 // Registration against the photo's silhouette and the correction's measurement; `figure` gets
 // what the before/after figure needs.
 PhotoCorrection correctAgainstLateralPhoto(const LateralPhotoView& view, const std::string& name, const Recipe& recipe,
@@ -166,26 +194,8 @@ PhotoCorrection correctAgainstLateralPhoto(const LateralPhotoView& view, const s
     const auto railPlane = photo::correctParallax(silhouette.outlineMm, calibration, *profile, parallax);
     registration = photo::registerLateralPhoto(modelOutline, L, railPlane, name, registrationOptions);
   }
-  photo::checkGridSpacing(name, recipe.photos.gridMm, registration.photoLengthMm, L);
-  if (std::abs(registration.scale - 1.0) > kLengthWarningFraction)
-    warnings.push_back({{name, 0, 0}, fmt::format("the fish is {:.2f} mm long on the photo and the specimen {:.2f} mm: they differ "
-                                                  "by {:.1f} %, more than {:.0f} % (shrinkage of the cast, the wrong grid spacing, or "
-                                                  "parallax); the photo is scaled to the specimen",
-                                                  registration.photoLengthMm, L, 100.0 * (registration.scale - 1.0),
-                                                  100.0 * kLengthWarningFraction)});
   PhotoCorrection c;
-  c.photo = name;
-  c.registrationScale = registration.scale;
-  c.registrationRmsMm = registration.rmsMm;
-  c.mirroredRmsMm = registration.mirroredRmsMm;
-  c.photoLengthMm = registration.photoLengthMm;
-  c.calibrationRmsMm = calibration.rmsMm;
-  c.silhouetteAccuracyMm = kSilhouetteAccuracyPx / calibration.pxPerMm;
-  options.photoToleranceMm = std::hypot(c.calibrationRmsMm, c.silhouetteAccuracyMm) / registration.scale;  // in model mm
-  options.curveToleranceMm = recipe.curves.digitizerToleranceMm;
-  c.cameraHeightMm = recipe.photos.cameraHeightMm;
-  c.liftMm = recipe.photos.liftMm;
-  c.applied = recipe.photos.correct;
+  recordRegistration(c, options, name, "photo", recipe, registration, calibration, L, warnings);
   c.correction = computeCorrection(curves, registration.outlineBody, options);
   for (const FairedCurve& s : curves.sections) c.table.push_back(c.correction.at(s.stationMm));
   figure = {curves, c, registration, profile, parallax};
@@ -278,26 +288,8 @@ DorsalPhotoCorrection correctAgainstDorsalPhoto(const std::filesystem::path& fil
     registration = registerOn(dorsalProjection(corrected, sweep), outlinePlane);
     options.photoToleranceMm = std::hypot(calibration.rmsMm, kSilhouetteAccuracyPx / calibration.pxPerMm) / registration.scale;
   }
-  photo::checkGridSpacing(name, recipe.photos.gridMm, registration.photoLengthMm, L);
-  if (std::abs(registration.scale - 1.0) > kLengthWarningFraction)
-    warnings.push_back({{name, 0, 0}, fmt::format("the fish is {:.2f} mm long on the top photo and the specimen {:.2f} mm: they "
-                                                  "differ by {:.1f} %, more than {:.0f} % (shrinkage of the cast, the wrong grid "
-                                                  "spacing, or parallax); the photo is scaled to the specimen",
-                                                  registration.photoLengthMm, L, 100.0 * (registration.scale - 1.0),
-                                                  100.0 * kLengthWarningFraction)});
   DorsalPhotoCorrection c;
-  c.photo = name;
-  c.registrationScale = registration.scale;
-  c.registrationRmsMm = registration.rmsMm;
-  c.mirroredRmsMm = registration.mirroredRmsMm;
-  c.photoLengthMm = registration.photoLengthMm;
-  c.calibrationRmsMm = calibration.rmsMm;
-  c.silhouetteAccuracyMm = kSilhouetteAccuracyPx / calibration.pxPerMm;
-  options.photoToleranceMm = std::hypot(c.calibrationRmsMm, c.silhouetteAccuracyMm) / registration.scale;  // in model mm
-  options.curveToleranceMm = recipe.curves.digitizerToleranceMm;
-  c.cameraHeightMm = recipe.photos.cameraHeightMm;
-  c.liftMm = recipe.photos.liftMm;
-  c.applied = recipe.photos.correct;
+  recordRegistration(c, options, name, "top photo", recipe, registration, calibration, L, warnings);
   c.correction = computeWidthCorrection(curves, registration.outlineBody, options, sweep, measureToMm);
   if (registration.rmsMm > kTopOutlineMismatchMm || std::abs(registration.scale - 1.0) > kTopOutlineMismatchScale) {
     warnings.push_back({{name, 0, 0}, fmt::format("the top photo's outline does not match the model's top view: it registers with "
