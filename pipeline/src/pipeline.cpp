@@ -108,13 +108,9 @@ LateralPhotoView viewLateralPhoto(const std::filesystem::path& file, const Recip
   calibrationOptions.gridMm = recipe.photos.gridMm;
   // The silhouette in pixels needs no grid: it is found beside the calibration, then the
   // points on grid lines are left out and the rest mapped to mm (photo::findSilhouette's steps).
+  // (When the calibration throws, the future waits for its task as it goes, before `view` does.)
   std::future<photo::Silhouette> pixels = std::async(launch, [&view] { return photo::findSilhouettePx(view.image); });
-  try {
-    view.calibration = photo::calibrateGrid(view.image, calibrationOptions);
-  } catch (...) {
-    pixels.wait();  // it uses `view`
-    throw;
-  }
+  view.calibration = photo::calibrateGrid(view.image, calibrationOptions);
   view.silhouette = photo::onTheGrid(pixels.get(), view.image, view.calibration);
   return view;
 }

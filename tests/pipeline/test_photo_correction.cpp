@@ -218,3 +218,35 @@ TEST(PhotoCorrection, TheBeforeAfterFigureIsMadeAndWritten) {
   EXPECT_EQ(png.substr(1, 3), "PNG");
   EXPECT_EQ(build(recipeFromInputs({w.recipe})).correction->figurePng, png);  // the same bytes again
 }
+
+// The photo's errors come out of bodymodel::build as they come out of its stages, whether the
+// photo is read beside the curve stage (two threads) or after it (one): a photo without a grid
+// (the calibration's error, while the silhouette is being found beside it) and one without a fish.
+TEST(PhotoCorrection, APhotoWithoutAGridOrAFishIsAnInputErrorNamingItWithOneOrTwoThreads) {
+  SimulateOptions o;
+  o.seed = 12;
+  for (const bool grid : {false, true}) {
+    const WrittenCast w = writeCast(o, scratch(grid ? "no-fish" : "no-grid"));
+    PhotoRenderOptions render;
+    render.seed = o.seed;
+    fitGridToBody(render, w.cast.body);
+    BodyParameters speck = w.cast.body;  // without a fish: a 6 mm speck of dirt on the grid
+    speck.lengthMm = 6.0;
+    speck.maxHeightMm = 1.5;
+    if (!grid) render.gridLevel = render.paperLevel;  // plain paper: the lines are not printed
+    writePng(renderLateralPhoto(ParametricBody(grid ? speck : w.cast.body), render), w.recipe.parent_path() / "photo-lateral.png");
+    for (const int threads : {1, 2}) {
+      BuildOptions options;
+      options.threads = threads;
+      try {
+        build(recipeFromInputs({w.recipe}), options);
+        ADD_FAILURE() << "no error for a photo without a " << (grid ? "fish" : "grid");
+      } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(e.kind(), ErrorKind::Input) << what;
+        EXPECT_NE(what.find("photo-lateral.png"), std::string::npos) << what;
+        EXPECT_NE(what.find(grid ? "no fish found on the photo" : "no grid found on the photo"), std::string::npos) << what;
+      }
+    }
+  }
+}
