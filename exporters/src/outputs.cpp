@@ -239,6 +239,25 @@ void planCorrection(std::vector<PlannedOutput>& plan, const BodyModel& m) {
                   plainCheck([png](const fs::path& file) { detail::checkWrittenText(file, *png); })});
 }
 
+// What the manifest says of either photo's correction (PhotoCorrection, DorsalPhotoCorrection):
+// the photo, whether anything was applied, its registration and uncertainty, the largest move.
+template <class Correction>
+json photoCorrectionJson(const Correction& c) {
+  return {{"photo", c.photo},
+          {"applied", c.applied && c.correction.any()},
+          {"registration", {{"scale", c.registrationScale}, {"rms_mm", c.registrationRmsMm}, {"mirrored_rms_mm", c.mirroredRmsMm},
+                            {"photo_length_mm", c.photoLengthMm}}},
+          {"uncertainty_mm", {{"photo", c.correction.photoToleranceMm}, {"calibration_rms", c.calibrationRmsMm},
+                              {"silhouette", c.silhouetteAccuracyMm}, {"comparison", c.correction.toleranceMm},
+                              {"tilt_rad", c.correction.tiltUncertainty}}},
+          {"max_move_mm", c.applied ? c.correction.maxMoveMm : 0.0}};
+}
+
+template <class Correction>
+json parallaxJson(const Correction& c) {
+  return c.cameraHeightMm ? json{{"camera_height_mm", *c.cameraHeightMm}, {"lift_mm", c.liftMm}} : json(nullptr);
+}
+
 json correctionJson(const BodyModel& m) {
   const PhotoCorrection& c = *m.correction;
   json stations = json::array();
@@ -249,17 +268,11 @@ json correctionJson(const BodyModel& m) {
                         {"midline_offset_mm", s.midlineOffsetMm}, {"scale_above", s.scaleAbove}, {"scale_below", s.scaleBelow},
                         {"tolerance_mm", s.toleranceMm}, {"applied", c.applied && s.applied}});
   }
-  return {{"photo", c.photo},
-          {"applied", c.applied && c.correction.any()},
-          {"registration", {{"scale", c.registrationScale}, {"rms_mm", c.registrationRmsMm}, {"mirrored_rms_mm", c.mirroredRmsMm},
-                            {"photo_length_mm", c.photoLengthMm}}},
-          {"uncertainty_mm", {{"photo", c.correction.photoToleranceMm}, {"calibration_rms", c.calibrationRmsMm},
-                              {"silhouette", c.silhouetteAccuracyMm}, {"comparison", c.correction.toleranceMm},
-                              {"tilt_rad", c.correction.tiltUncertainty}}},
-          {"max_move_mm", c.applied ? c.correction.maxMoveMm : 0.0},
-          {"parallax", c.cameraHeightMm ? json{{"camera_height_mm", *c.cameraHeightMm}, {"lift_mm", c.liftMm}} : json(nullptr)},
-          {"figure", c.figurePng.empty() ? json(nullptr) : json("correction.png")},
-          {"stations", stations}};
+  json out = photoCorrectionJson(c);
+  out["parallax"] = parallaxJson(c);
+  out["figure"] = c.figurePng.empty() ? json(nullptr) : json("correction.png");
+  out["stations"] = stations;
+  return out;
 }
 
 // The top photo's correction: corrections-dorsal.csv and correction-dorsal.png.
@@ -289,18 +302,12 @@ json dorsalCorrectionJson(const BodyModel& m) {
                         {"midline_offset_mm", s.midlineOffsetMm}, {"width_scale", s.widthScale}, {"tilt_deg", s.tiltDeg},
                         {"tolerance_mm", s.toleranceMm}, {"applied", c.applied && s.applied}});
   }
-  return {{"photo", c.photo},
-          {"applied", c.applied && c.correction.any()},
-          {"registration", {{"scale", c.registrationScale}, {"rms_mm", c.registrationRmsMm}, {"mirrored_rms_mm", c.mirroredRmsMm},
-                            {"photo_length_mm", c.photoLengthMm}}},
-          {"uncertainty_mm", {{"photo", c.correction.photoToleranceMm}, {"calibration_rms", c.calibrationRmsMm},
-                              {"silhouette", c.silhouetteAccuracyMm}, {"comparison", c.correction.toleranceMm},
-                              {"tilt_rad", c.correction.tiltUncertainty}}},
-          {"max_move_mm", c.applied ? c.correction.maxMoveMm : 0.0},
-          {"max_tilt_deg", c.applied ? c.correction.maxTiltDeg : 0.0},
-          {"parallax", c.cameraHeightMm ? json{{"camera_height_mm", *c.cameraHeightMm}, {"lift_mm", c.liftMm}} : json(nullptr)},
-          {"figure", c.figurePng.empty() ? json(nullptr) : json("correction-dorsal.png")},
-          {"stations", stations}};
+  json out = photoCorrectionJson(c);
+  out["max_tilt_deg"] = c.applied ? c.correction.maxTiltDeg : 0.0;
+  out["parallax"] = parallaxJson(c);
+  out["figure"] = c.figurePng.empty() ? json(nullptr) : json("correction-dorsal.png");
+  out["stations"] = stations;
+  return out;
 }
 
 std::vector<PlannedOutput> plan(const BodyModel& m) {

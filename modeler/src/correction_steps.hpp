@@ -4,6 +4,7 @@
 // line a bend continues along past the measured span, and the uncertainty of the photo's
 // placement held on the head. Private to the modeler.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -11,6 +12,18 @@
 #include "bodymodel/photo_correction.hpp"
 
 namespace bodymodel::detail {
+
+// A correction's station at x, interpolated along its profile (every `step` from its first
+// station; held past either end) by `lerp(a, b, t, x)`.
+template <class Station, class Lerp>
+Station stationAt(const std::vector<Station>& profile, double step, double x, Lerp lerp) {
+  if (profile.empty()) return {};
+  if (x <= profile.front().xMm) return lerp(profile.front(), profile.front(), 0.0, x);
+  if (x >= profile.back().xMm) return lerp(profile.back(), profile.back(), 0.0, x);
+  const double s = (x - profile.front().xMm) / step;
+  const std::size_t i = std::min(static_cast<std::size_t>(s), profile.size() - 2);
+  return lerp(profile[i], profile[i + 1], std::clamp((x - profile[i].xMm) / (profile[i + 1].xMm - profile[i].xMm), 0.0, 1.0), x);
+}
 
 // Stations every `step` from 0 to L (the last one at L).
 std::vector<double> correctionStations(double L, double step);

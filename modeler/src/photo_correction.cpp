@@ -127,12 +127,7 @@ std::vector<double> smoothWithin(const std::vector<double>& y, double tolerance)
 }
 
 CorrectionStation CurveCorrection::at(double x) const {
-  if (profile.empty()) return {};
-  if (x <= profile.front().xMm) return lerp(profile.front(), profile.front(), 0.0, x);
-  if (x >= profile.back().xMm) return lerp(profile.back(), profile.back(), 0.0, x);
-  const double s = (x - profile.front().xMm) / stepMm;
-  const std::size_t i = std::min(static_cast<std::size_t>(s), profile.size() - 2);
-  return lerp(profile[i], profile[i + 1], std::clamp((x - profile[i].xMm) / (profile[i + 1].xMm - profile[i].xMm), 0.0, 1.0), x);
+  return detail::stationAt(profile, stepMm, x, lerp);
 }
 
 Point3 CurveCorrection::apply(const Point3& p) const {

@@ -138,12 +138,7 @@ WidestHeights widestPointHeights(const CurveSet& curves, const SweepOptions& swe
 }
 
 WidthStation WidthCorrection::at(double x) const {
-  if (profile.empty()) return {};
-  if (x <= profile.front().xMm) return lerp(profile.front(), profile.front(), 0.0, x);
-  if (x >= profile.back().xMm) return lerp(profile.back(), profile.back(), 0.0, x);
-  const double s = (x - profile.front().xMm) / stepMm;
-  const std::size_t i = std::min(static_cast<std::size_t>(s), profile.size() - 2);
-  return lerp(profile[i], profile[i + 1], std::clamp((x - profile[i].xMm) / (profile[i + 1].xMm - profile[i].xMm), 0.0, 1.0), x);
+  return detail::stationAt(profile, stepMm, x, lerp);
 }
 
 Point3 WidthCorrection::apply(const Point3& p) const {
