@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <malloc.h>
 #include <string>
 
 #include "bodymodel/error.hpp"
@@ -10,7 +11,21 @@
 #include "bodymodel/version.hpp"
 #include "commands.hpp"
 
+namespace {
+// The program runs once and exits, and a build allocates and frees photo-sized buffers (tens of
+// megabytes) over and over on several threads. glibc's defaults hand each of them back to the
+// kernel and fault it in again, page by page, the next time (a third of a build's time on a
+// virtual machine). Keep freed memory for reuse instead: one heap for every thread, large
+// buffers taken from it, nothing trimmed. The library leaves this to its host program.
+void keepFreedMemoryForReuse() {
+  mallopt(M_ARENA_MAX, 1);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest: buffers below 32 MB come from the heap
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  keepFreedMemoryForReuse();
   // OpenCASCADE's translators print transfer statistics to stdout; our output is our own.
   bodymodel::silenceOpenCascadeMessages();
   CLI::App app{"bodymodel: digitizer sessions of animal casts to body models"};

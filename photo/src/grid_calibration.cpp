@@ -44,13 +44,15 @@ Eigen::Vector2d GridCalibration::gridToImage(const Eigen::Vector2d& grid) const 
 Eigen::Vector2d GridCalibration::imageToGrid(const Eigen::Vector2d& px) const { return model(*this).toGrid(px); }
 Eigen::Vector2d GridCalibration::undistort(const Eigen::Vector2d& px) const { return model(*this).undistort(px); }
 
-GridCalibration calibrateGrid(const Image& image, const GridCalibrationOptions& o) {
+GridCalibration calibrateGrid(const Image& image, const GridCalibrationOptions& o) { return calibrateGrid(image, levelToPaper(image), o); }
+
+GridCalibration calibrateGrid(const Image& image, const LevelledPhoto& levelled, const GridCalibrationOptions& o) {
   if (!(o.gridMm > 0.0) || !(o.centralFraction > 0.0) || o.centralFraction > 1.0 || !(o.maxLineWidthPx >= 2.0) ||
       !(o.outlierPx > 0.0) || o.minIntersections < 5)
     throwInputError({image.source, 0, 0}, "grid calibration options: spacing > 0, central fraction in (0, 1], line width >= 2 px, "
                                           "outlier limit > 0, at least 5 intersections");
   if (image.width < 16 || image.height < 16) noGrid(image, fmt::format("the photo is only {} x {} pixels", image.width, image.height));
-  const cv::Mat normalized = detail::normalizedToPaper(detail::toMat(image));
+  const cv::Mat normalized = detail::levelledView(levelled, image);
   cv::Mat darkness = 1.0 - normalized;
   darkness = cv::max(darkness, 0.0);
   const cv::Mat excluded = largeDarkRegions(normalized, o.maxLineWidthPx);

@@ -5,7 +5,11 @@
 #include <cmath>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include <opencv2/imgproc.hpp>
+
+#include "bodymodel/error.hpp"
 
 namespace bodymodel::photo::detail {
 namespace {
@@ -22,9 +26,8 @@ Eigen::Matrix<double, 10, 1> cubicTerms(double x, double y) {
 }  // namespace
 
 cv::Mat toMat(const Image& image) {
-  cv::Mat m(image.height, image.width, CV_32FC1);
-  std::copy(image.grey.begin(), image.grey.end(), m.ptr<float>(0));
-  return m;
+  // The matrix only reads the pixels: no copy of a photo of many megapixels.
+  return cv::Mat(image.height, image.width, CV_32FC1, const_cast<float*>(image.grey.data()));
 }
 
 cv::Mat normalizedToPaper(const cv::Mat& grey) {
@@ -75,11 +78,23 @@ cv::Mat normalizedToPaper(const cv::Mat& grey) {
   cv::Mat level;
   cv::resize(blocks, level, cv::Size(bx * kBlockPx, by * kBlockPx), 0, 0, cv::INTER_LINEAR);
   level = level(cv::Rect(0, 0, grey.cols, grey.rows));
-  cv::Mat out;
-  grey.convertTo(out, CV_64F);
-  cv::divide(out, cv::max(level, 1e-3), out);
-  out.convertTo(out, CV_32F);
+  // One pass, in double as the level is: no photo-sized temporaries to allocate and fault in.
+  cv::Mat out(grey.size(), CV_32FC1);
+  for (int y = 0; y < grey.rows; ++y) {
+    const float* in = grey.ptr<float>(y);
+    const double* paperLevel = level.ptr<double>(y);
+    float* row = out.ptr<float>(y);
+    for (int x = 0; x < grey.cols; ++x) row[x] = static_cast<float>(static_cast<double>(in[x]) / std::max(paperLevel[x], 1e-3));
+  }
   return out;
+}
+
+cv::Mat levelledView(const LevelledPhoto& levelled, const Image& photo) {
+  if (levelled.width != photo.width || levelled.height != photo.height ||
+      levelled.grey.size() != static_cast<std::size_t>(photo.width) * static_cast<std::size_t>(photo.height))
+    throw Error(ErrorKind::Internal, fmt::format("the levelled photo ({} x {}) is not of {} ({} x {})", levelled.width, levelled.height, photo.source,
+                                   photo.width, photo.height));
+  return cv::Mat(levelled.height, levelled.width, CV_32FC1, const_cast<float*>(levelled.grey.data()));
 }
 
 cv::Mat darkRegions(const cv::Mat& normalized, double level, double maxLineWidthPx) {
@@ -91,3 +106,16 @@ cv::Mat darkRegions(const cv::Mat& normalized, double level, double maxLineWidth
 }
 
 }  // namespace bodymodel::photo::detail
+
+namespace bodymodel::photo {
+
+LevelledPhoto levelToPaper(const Image& photo) {
+  LevelledPhoto out;
+  out.width = photo.width, out.height = photo.height;
+  if (photo.width <= 0 || photo.height <= 0) return out;
+  const cv::Mat normalized = detail::normalizedToPaper(detail::toMat(photo));
+  out.grey.assign(normalized.ptr<float>(0), normalized.ptr<float>(0) + normalized.total());
+  return out;
+}
+
+}  // namespace bodymodel::photo

@@ -4,15 +4,18 @@
 #include <opencv2/core.hpp>
 
 #include "bodymodel/photo/image.hpp"
+#include "bodymodel/photo/paper_level.hpp"
 
 namespace bodymodel::photo::detail {
 
-cv::Mat toMat(const Image& image);  // CV_32FC1, a copy
+cv::Mat toMat(const Image& image);  // CV_32FC1, a read-only view of the image's pixels (no copy)
 
-// grey / paper level: the paper is about 1 everywhere, however uneven the light. The paper
-// level is the bright end (90th percentile) of 32 × 32 blocks; blocks well below a smooth fit
-// through them (the fish) take the fit's value instead; then it is smoothed and interpolated.
+// grey / paper level (photo::levelToPaper), CV_32FC1.
 cv::Mat normalizedToPaper(const cv::Mat& grey);
+
+// A read-only view of a levelled photo, after checking that it was levelled from `photo`
+// (its size); an Internal error otherwise.
+cv::Mat levelledView(const LevelledPhoto& levelled, const Image& photo);
 
 // 255 where `normalized` is below `level`, after an opening that removes lines thinner than
 // maxLineWidthPx (CV_8UC1).

@@ -99,11 +99,11 @@ double enclosedArea(const std::vector<Eigen::Vector2d>& outline) {
 }
 
 // The outline, every boundary point moved to its sub-pixel edge where the step is clear.
-Silhouette outline(const Image& image, const SilhouetteOptions& o) {
+Silhouette outline(const Image& image, const LevelledPhoto& levelled, const SilhouetteOptions& o) {
   if (!(o.darkLevel > 0.0 && o.darkLevel < 1.0) || !(o.maxLineWidthPx >= 1.0) || !(o.minAreaFraction > 0.0) ||
       !(o.secondBlobRatio > 0.0) || !(o.searchPx >= 5.0))
     throwInputError({image.source, 0, 0}, "silhouette options out of range");
-  const cv::Mat normalized = detail::normalizedToPaper(detail::toMat(image));
+  const cv::Mat normalized = detail::levelledView(levelled, image);
   const cv::Mat fish = fishRegion(image, normalized, o);
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(fish.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
@@ -178,7 +178,10 @@ double silhouetteLengthMm(const Silhouette& s) {
   return hi - lo;
 }
 
-Silhouette findSilhouettePx(const Image& image, const SilhouetteOptions& options) { return outline(image, options); }
+Silhouette findSilhouettePx(const Image& image, const SilhouetteOptions& options) { return outline(image, levelToPaper(image), options); }
+Silhouette findSilhouettePx(const Image& image, const LevelledPhoto& levelled, const SilhouetteOptions& options) {
+  return outline(image, levelled, options);
+}
 
 // Points whose edge lies on a grid line are left out: there the line, not the fish, may make
 // the grey level's step.
@@ -205,6 +208,10 @@ Silhouette onTheGrid(Silhouette pixels, const Image& image, const GridCalibratio
 
 Silhouette findSilhouette(const Image& image, const GridCalibration& calibration, const SilhouetteOptions& options) {
   return onTheGrid(findSilhouettePx(image, options), image, calibration, options);
+}
+Silhouette findSilhouette(const Image& image, const LevelledPhoto& levelled, const GridCalibration& calibration,
+                          const SilhouetteOptions& options) {
+  return onTheGrid(findSilhouettePx(image, levelled, options), image, calibration, options);
 }
 
 }  // namespace bodymodel::photo

@@ -106,11 +106,13 @@ LateralPhotoView viewLateralPhoto(const std::filesystem::path& file, const Recip
   view.image = photo::readPhoto(file);
   photo::GridCalibrationOptions calibrationOptions;
   calibrationOptions.gridMm = recipe.photos.gridMm;
-  // The silhouette in pixels needs no grid: it is found beside the calibration, then the
-  // points on grid lines are left out and the rest mapped to mm (photo::findSilhouette's steps).
-  // (When the calibration throws, the future waits for its task as it goes, before `view` does.)
-  std::future<photo::Silhouette> pixels = std::async(launch, [&view] { return photo::findSilhouettePx(view.image); });
-  view.calibration = photo::calibrateGrid(view.image, calibrationOptions);
+  // Both start from the photo levelled to its paper, once. The silhouette in pixels needs no
+  // grid: it is found beside the calibration, then the points on grid lines are left out and
+  // the rest mapped to mm (photo::findSilhouette's steps). (When the calibration throws, the
+  // future waits for its task as it goes, before `levelled` and `view` do.)
+  const photo::LevelledPhoto levelled = photo::levelToPaper(view.image);
+  std::future<photo::Silhouette> pixels = std::async(launch, [&view, &levelled] { return photo::findSilhouettePx(view.image, levelled); });
+  view.calibration = photo::calibrateGrid(view.image, levelled, calibrationOptions);
   view.silhouette = photo::onTheGrid(pixels.get(), view.image, view.calibration);
   return view;
 }
@@ -232,8 +234,9 @@ DorsalPhotoCorrection correctAgainstDorsalPhoto(const std::filesystem::path& fil
   const photo::Image image = photo::readPhoto(file);
   photo::GridCalibrationOptions calibrationOptions;
   calibrationOptions.gridMm = recipe.photos.gridMm;
-  const photo::GridCalibration calibration = photo::calibrateGrid(image, calibrationOptions);
-  const photo::Silhouette silhouette = photo::findSilhouette(image, calibration);
+  const photo::LevelledPhoto levelled = photo::levelToPaper(image);
+  const photo::GridCalibration calibration = photo::calibrateGrid(image, levelled, calibrationOptions);
+  const photo::Silhouette silhouette = photo::findSilhouette(image, levelled, calibration);
   const double L = curves.bodyLengthMm;
   CorrectionOptions options;
   photo::RegistrationOptions registrationOptions;

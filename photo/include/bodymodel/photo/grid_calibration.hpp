@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "bodymodel/photo/image.hpp"
+#include "bodymodel/photo/paper_level.hpp"
 
 namespace bodymodel::photo {
 
@@ -66,6 +67,8 @@ struct GridCalibration {
 // Throws an Input error naming the photo when no grid is found (too few lines or
 // intersections, or too few of them agree with one grid), or when the options are out of range.
 GridCalibration calibrateGrid(const Image& image, const GridCalibrationOptions& options = {});
+// The same from the photo levelled once (levelToPaper) for the calibration and the silhouette.
+GridCalibration calibrateGrid(const Image& image, const LevelledPhoto& levelled, const GridCalibrationOptions& options = {});
 
 // A grid spacing that contradicts the body length: with the recipe's spacing the photo makes
 // the fish `photoLengthMm` long, the digitized specimen is `specimenLengthMm`. Throws an Input

@@ -47,6 +47,10 @@ struct Silhouette {
 Silhouette findSilhouette(const Image& image, const GridCalibration& calibration, const SilhouetteOptions& options = {});
 // The same in pixels only (outlineMm empty): for a photo without a grid.
 Silhouette findSilhouettePx(const Image& image, const SilhouetteOptions& options = {});
+// Both from the photo levelled once (levelToPaper) for the calibration and the silhouette.
+Silhouette findSilhouette(const Image& image, const LevelledPhoto& levelled, const GridCalibration& calibration,
+                          const SilhouetteOptions& options = {});
+Silhouette findSilhouettePx(const Image& image, const LevelledPhoto& levelled, const SilhouetteOptions& options = {});
 // The second half of findSilhouette: the pixel outline with the points whose edge lies on a grid
 // line (where the calibration puts the lines) left out, and in grid-plane mm. findSilhouette is
 // findSilhouettePx then this, so the pixel outline can be found beside the calibration.
