@@ -4,6 +4,12 @@
 #include <cstdio>
 #include <exception>
 #include <malloc.h>
+#include <sys/mman.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include "bodymodel/error.hpp"
@@ -13,14 +19,25 @@
 
 namespace {
 // The program runs once and exits, and a build allocates and frees photo-sized buffers (tens of
-// megabytes) over and over on several threads. glibc's defaults hand each of them back to the
-// kernel and fault it in again, page by page, the next time (a third of a build's time on a
-// virtual machine). Keep freed memory for reuse instead: one heap for every thread, large
-// buffers taken from it, nothing trimmed. The library leaves this to its host program.
+// megabytes) on several threads. glibc's defaults hand each of them back to the kernel and
+// fault it in again, 4 kB at a time, the next time: a third of a build's time on a virtual
+// machine. Instead keep one heap for every thread, take large buffers from it, never trim it,
+// and let the kernel back it with 2 MB pages (where transparent huge pages are offered on
+// request, as Debian does). The library leaves this to its host program.
 void keepFreedMemoryForReuse() {
+  constexpr std::size_t kMiB = std::size_t{1} << 20;
+  constexpr std::size_t kBlock = 30 * kMiB, kBlocks = 8;  // the heap's first 240 MB
   mallopt(M_ARENA_MAX, 1);
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest: buffers below 32 MB come from the heap
+  mallopt(M_MMAP_THRESHOLD, 32 * kMiB);  // glibc's largest: buffers below 32 MB come from the heap
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // Grow the heap once (untouched memory costs nothing), ask for huge pages over it, give it back.
+  std::array<void*, kBlocks> blocks{};
+  for (auto& b : blocks) b = std::malloc(kBlock);
+  const auto lo = reinterpret_cast<std::uintptr_t>(blocks.front()), hi = reinterpret_cast<std::uintptr_t>(blocks.back()) + kBlock;
+  const std::uintptr_t page = 2 * kMiB, start = (lo + page - 1) & ~(page - 1), end = hi & ~(page - 1);
+  if (std::all_of(blocks.begin(), blocks.end(), [](void* b) { return b != nullptr; }) && end > start)
+    madvise(reinterpret_cast<void*>(start), end - start, MADV_HUGEPAGE);  // a hint: refused, nothing changes
+  for (void* b : blocks) std::free(b);
 }
 }  // namespace
 
