@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <future>
 
 #include <opencv2/imgproc.hpp>
 
@@ -53,11 +54,13 @@ GridCalibration calibrateGrid(const Image& image, const LevelledPhoto& levelled,
                                           "outlier limit > 0, at least 5 intersections");
   if (image.width < 16 || image.height < 16) noGrid(image, fmt::format("the photo is only {} x {} pixels", image.width, image.height));
   const cv::Mat normalized = detail::levelledView(levelled, image);
-  cv::Mat darkness = 1.0 - normalized;
-  darkness = cv::max(darkness, 0.0);
+  // The lines' ridge points are found beside the mask of the fish, then masked.
+  const double sigmaPx = std::clamp(0.25 * o.maxLineWidthPx, 1.0, 3.0);
+  std::future<std::vector<detail::RidgeCandidate>> candidates =
+      std::async(o.threads > 1 ? std::launch::async : std::launch::deferred, [&] { return detail::ridgeCandidates(normalized, sigmaPx); });
   const cv::Mat excluded = largeDarkRegions(normalized, o.maxLineWidthPx);
+  const auto ridges = detail::strongRidges(candidates.get(), excluded);
   const Eigen::Vector2d centre(0.5 * (image.width - 1), 0.5 * (image.height - 1));
-  const auto ridges = detail::ridgePoints(darkness, excluded, std::clamp(0.25 * o.maxLineWidthPx, 1.0, 3.0));
   const detail::GridLines lines = detail::groupGridLines(ridges, centre);
   if (lines.family[0].size() < 2 || lines.family[1].size() < 2)
     noGrid(image, fmt::format("{} line points, {} and {} lines in the two directions", ridges.size(), lines.family[0].size(),

@@ -47,18 +47,18 @@ double angleDistanceDeg(double a, double b) {  // directions, modulo 180°
 }
 }  // namespace
 
-std::vector<RidgePoint> ridgePoints(const cv::Mat& darkness, const cv::Mat& excluded, double sigmaPx) {
+std::vector<RidgeCandidate> ridgeCandidates(const cv::Mat& levelled, double sigmaPx) {
+  cv::Mat darkness = 1.0 - levelled;
+  darkness = cv::max(darkness, 0.0);
   cv::Mat s;
   darkness.convertTo(s, CV_64F);
   cv::GaussianBlur(s, s, cv::Size(0, 0), sigmaPx, sigmaPx, cv::BORDER_REPLICATE);
-  std::vector<RidgePoint> candidates;
+  std::vector<RidgeCandidate> candidates;
   for (int y = 1; y + 1 < s.rows; ++y) {
     const double* up = s.ptr<double>(y - 1);
     const double* row = s.ptr<double>(y);
     const double* down = s.ptr<double>(y + 1);
-    const std::uint8_t* skip = excluded.ptr<std::uint8_t>(y);
     for (int x = 1; x + 1 < s.cols; ++x) {
-      if (skip[x]) continue;
       const double gx = 0.5 * (row[x + 1] - row[x - 1]), gy = 0.5 * (down[x] - up[x]);
       const double dxx = row[x + 1] - 2.0 * row[x] + row[x - 1], dyy = down[x] - 2.0 * row[x] + up[x];
       const double dxy = 0.25 * (down[x + 1] - down[x - 1] - up[x + 1] + up[x - 1]);
@@ -70,16 +70,21 @@ std::vector<RidgePoint> ridgePoints(const cv::Mat& darkness, const cv::Mat& excl
       n.normalize();
       const double t = -(n.x() * gx + n.y() * gy) / l1;
       if (std::abs(t * n.x()) > 0.5 || std::abs(t * n.y()) > 0.5) continue;
-      candidates.push_back({Eigen::Vector2d(x + t * n.x(), y + t * n.y()), n, -l1});
+      candidates.push_back({{Eigen::Vector2d(x + t * n.x(), y + t * n.y()), n, -l1}, x, y});
     }
   }
+  return candidates;
+}
+
+std::vector<RidgePoint> strongRidges(const std::vector<RidgeCandidate>& candidates, const cv::Mat& excluded) {
+  std::vector<const RidgePoint*> kept;
   std::vector<double> strengths;
-  strengths.reserve(candidates.size());
-  for (const auto& c : candidates) strengths.push_back(c.strength);
+  for (const auto& c : candidates)
+    if (!excluded.at<std::uint8_t>(c.y, c.x)) kept.push_back(&c.ridge), strengths.push_back(c.ridge.strength);
   const double threshold = 0.3 * percentile(strengths, 0.99);
   std::vector<RidgePoint> out;
-  for (const auto& c : candidates)
-    if (c.strength > threshold) out.push_back(c);
+  for (const RidgePoint* r : kept)
+    if (r->strength > threshold) out.push_back(*r);
   return out;
 }
 

@@ -12,9 +12,20 @@ struct RidgePoint {
   double strength = 0.0;   // −(second derivative across), darkness per px²
 };
 
-// Ridge points of dark lines (Steger): `darkness` is 1 − normalized grey; pixels where
-// `excluded` is non-zero are skipped. sigmaPx: the smoothing scale.
-std::vector<RidgePoint> ridgePoints(const cv::Mat& darkness, const cv::Mat& excluded, double sigmaPx);
+// A ridge point of a dark line and the pixel it was found at.
+struct RidgeCandidate {
+  RidgePoint ridge;
+  int x = 0, y = 0;
+};
+
+// Ridge points of dark lines (Steger) at every pixel, in raster order: `levelled` is the photo
+// levelled to its paper (darkness 1 − levelled, at least 0); sigmaPx: the smoothing scale. It
+// needs no mask, so it runs beside the search for the fish (strongRidges applies that).
+std::vector<RidgeCandidate> ridgeCandidates(const cv::Mat& levelled, double sigmaPx);
+
+// The candidates at pixels where `excluded` is zero, without the weak ones (below 0.3 of the
+// 99th percentile of their strength).
+std::vector<RidgePoint> strongRidges(const std::vector<RidgeCandidate>& candidates, const cv::Mat& excluded);
 
 // One grid line: offset s = p·normal as a polynomial of t = p·direction (both about the image
 // centre), with its ridge points.

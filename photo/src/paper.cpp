@@ -37,8 +37,8 @@ cv::Mat normalizedToPaper(const cv::Mat& grey) {
   for (int j = 0; j < by; ++j) {
     for (int i = 0; i < bx; ++i) {
       const cv::Rect r(i * kBlockPx, j * kBlockPx, std::min(kBlockPx, grey.cols - i * kBlockPx), std::min(kBlockPx, grey.rows - j * kBlockPx));
-      const cv::Mat block = grey(r);
-      values.assign(block.begin<float>(), block.end<float>());
+      values.clear();  // the block's pixels row by row
+      for (int y = r.y; y < r.y + r.height; ++y) values.insert(values.end(), grey.ptr<float>(y) + r.x, grey.ptr<float>(y) + r.x + r.width);
       const auto k = values.begin() + static_cast<std::ptrdiff_t>(kPaperPercentile * (values.size() - 1));
       std::nth_element(values.begin(), k, values.end());
       blocks.at<double>(j, i) = *k;

@@ -106,6 +106,7 @@ LateralPhotoView viewLateralPhoto(const std::filesystem::path& file, const Recip
   view.image = photo::readPhoto(file);
   photo::GridCalibrationOptions calibrationOptions;
   calibrationOptions.gridMm = recipe.photos.gridMm;
+  calibrationOptions.threads = launch == std::launch::async ? 2 : 1;
   // Both start from the photo levelled to its paper, once. The silhouette in pixels needs no
   // grid: it is found beside the calibration, then the points on grid lines are left out and
   // the rest mapped to mm (photo::findSilhouette's steps). (When the calibration throws, the
@@ -229,11 +230,12 @@ constexpr double kNarrowTailMarginMm = 2.0;     // measured up to this far befor
 // Calibration, silhouette, registration and the correction's measurement against the top photo,
 // on the curves as the lateral correction left them.
 DorsalPhotoCorrection correctAgainstDorsalPhoto(const std::filesystem::path& file, const Recipe& recipe, const CurveSet& curves,
-                                                Warnings& warnings) {
+                                                Warnings& warnings, int threads) {
   const std::string name = file.string();
   const photo::Image image = photo::readPhoto(file);
   photo::GridCalibrationOptions calibrationOptions;
   calibrationOptions.gridMm = recipe.photos.gridMm;
+  calibrationOptions.threads = threads;
   const photo::LevelledPhoto levelled = photo::levelToPaper(image);
   const photo::GridCalibration calibration = photo::calibrateGrid(image, levelled, calibrationOptions);
   const photo::Silhouette silhouette = photo::findSilhouette(image, levelled, calibration);
@@ -344,8 +346,8 @@ BodyModel build(const Recipe& recipe, const BuildOptions& options, ProgressSink*
     };
   }
   if (recipe.photos.dorsal && !withPhoto.correctCurvesDorsal)
-    withPhoto.correctCurvesDorsal = [&recipe](const CurveSet& curves, Warnings& warnings) {
-      return correctAgainstDorsalPhoto(*recipe.photos.dorsal, recipe, curves, warnings);
+    withPhoto.correctCurvesDorsal = [&recipe, launch](const CurveSet& curves, Warnings& warnings) {
+      return correctAgainstDorsalPhoto(*recipe.photos.dorsal, recipe, curves, warnings, launch == std::launch::async ? 2 : 1);
     };
   if (progress) progress->stageStarted("read");
   const auto start = std::chrono::steady_clock::now();

@@ -32,6 +32,8 @@ struct GridCalibrationOptions {
   double outlierPx = 0.6;        // an intersection farther than this (or 4 robust sigmas, if
                                  // more) from the fit is left out
   int minIntersections = 12;     // fewer usable intersections: "no grid found"
+  int threads = 2;               // > 1: the grid lines are found beside the mask of the fish
+                                 // on a second thread (the result is the same)
 };
 
 // One numbered intersection of the grid lines and how well the fitted mapping meets it.
