@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <future>
 #include <memory>
 #include <atomic>
 #include <exception>
@@ -310,7 +311,15 @@ json dorsalCorrectionJson(const BodyModel& m) {
   return out;
 }
 
-std::vector<PlannedOutput> plan(const BodyModel& m) {
+std::vector<PlannedOutput> plan(const BodyModel& m, int threads) {
+  // The tracking model and the electrosensory tables (the longest to plan) are made beside the rest.
+  const std::launch launch = threads > 1 ? std::launch::async : std::launch::deferred;
+  std::future<std::vector<PlannedOutput>> trackingOutputs = std::async(launch, [&m] {
+    std::vector<PlannedOutput> t;
+    planTracking(t, m);
+    planElectrosensoryTables(t, m);
+    return t;
+  });
   std::vector<PlannedOutput> p;
   planGrid(p, m, m.low, "low");
   planGrid(p, m, m.high, "high");
@@ -329,8 +338,7 @@ std::vector<PlannedOutput> plan(const BodyModel& m) {
                json{{"path", "points.json"}, {"kind", "points"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
                0.0, [points](const fs::path& file) { writeTextFile(file, points); },
                plainCheck([points](const fs::path& file) { detail::checkWrittenText(file, points); })});
-  planTracking(p, m);
-  planElectrosensoryTables(p, m);
+  for (PlannedOutput& o : trackingOutputs.get()) p.push_back(std::move(o));
   return p;
 }
 
@@ -487,7 +495,7 @@ std::string manifestText(const BodyModel& m, const std::vector<json>& entries, d
 
 std::string manifestJson(const BodyModel& m, double writeMs) {
   std::vector<json> entries;
-  for (const auto& o : plan(m)) entries.push_back(o.entry);
+  for (const auto& o : plan(m, resolveThreads(0))) entries.push_back(o.entry);
   return manifestText(m, entries, writeMs);
 }
 
@@ -514,7 +522,7 @@ std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, c
   if (!m.surface.surface || m.solid.solid.IsNull() || m.print.mesh.mesh.faces.empty())
     throw Error(ErrorKind::Internal, "writeOutputs needs a body model that ran every stage (BuildStage::All)");
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<PlannedOutput> outputs = plan(m);
+  const std::vector<PlannedOutput> outputs = plan(m, resolveThreads(options.threads));
   OutputFolderOptions folderOptions;
   folderOptions.force = options.force;
   folderOptions.inputs = m.recipe.input.files;
@@ -534,7 +542,7 @@ std::vector<std::string> writeOutputs(const BodyModel& m, const fs::path& dir, c
     if (options.afterEachWrite) options.afterEachWrite(staging / "manifest.json");
     detail::checkWrittenText(staging / "manifest.json", manifest);
     // From the files just written, as `bodymodel report` makes it again.
-    const std::string report = reportHtml(staging);
+    const std::string report = reportHtml(staging, options.threads);
     writeTextFile(staging / "report.html", report);
     if (options.afterEachWrite) options.afterEachWrite(staging / "report.html");
     detail::checkWrittenText(staging / "report.html", report);

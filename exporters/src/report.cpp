@@ -7,10 +7,12 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <future>
 #include <iterator>
 
 #include "bodymodel/error.hpp"
 #include "bodymodel/exporters/outputs.hpp"
+#include "bodymodel/parallel.hpp"
 #include "bodymodel/text_file.hpp"
 #include "bodymodel/tracking/tracking_json.hpp"
 #include "report_sections.hpp"
@@ -58,17 +60,19 @@ MeshFile meshFile(const fs::path& folder, const json& manifest, std::string_view
   return {chosen, detail::readWrittenMesh(folder / chosen)};
 }
 
-ReportFolder readFolder(const fs::path& folder) {
+ReportFolder readFolder(const fs::path& folder, std::launch launch) {
   if (!earlierBuildOutput(folder))
     throwInputError({folder.string(), 0, 0},
                     "is not a bodymodel output folder: it holds no manifest.json written by bodymodel build");
   ReportFolder f;
   f.manifest = readJson(folder / "manifest.json");
+  // The print mesh, the largest file, is read beside the others.
+  std::future<MeshFile> print = std::async(launch, [&] { return meshFile(folder, f.manifest, "print-mesh", "print"); });
   if (fs::exists(folder / "curves.json")) f.curves = readJson(folder / "curves.json");
   if (fs::exists(folder / "points.json")) f.points = readJson(folder / "points.json");
   f.low = meshFile(folder, f.manifest, "grid-mesh", "low-");
   f.high = meshFile(folder, f.manifest, "grid-mesh", "high-");
-  f.print = meshFile(folder, f.manifest, "print-mesh", "print");
+  f.print = print.get();
   if (fs::exists(folder / "tracking.json")) f.tracking = tracking::readTrackingJson(folder / "tracking.json");
   f.correctionsCsv = readIfPresent(folder / "corrections.csv");
   f.correctionPng = readIfPresent(folder / "correction.png");
@@ -92,8 +96,9 @@ img#fig-correction, img#fig-correction-dorsal { max-width: 100%; border: 1px sol
 
 }  // namespace
 
-std::string reportHtml(const fs::path& folder) {
-  const ReportFolder f = readFolder(folder);
+std::string reportHtml(const fs::path& folder, int threads) {
+  const std::launch launch = resolveThreads(threads) > 1 ? std::launch::async : std::launch::deferred;
+  const ReportFolder f = readFolder(folder, launch);
   namespace r = detail::report;
   const double scale = r::figureScale(f);
   const std::string specimen = f.manifest.value("specimen", "");
@@ -107,12 +112,15 @@ std::string reportHtml(const fs::path& folder) {
           "<a href=\"#meshes\">meshes</a><a href=\"#print\">print mesh</a><a href=\"#fit\">fit</a>"
           "<a href=\"#correction\">correction</a><a href=\"#poses\">poses</a><a href=\"#quality\">quality</a>"
           "<a href=\"#warnings\">warnings</a><a href=\"#timings\">timings</a><a href=\"#inputs\">inputs</a></nav>\n";
+  // The print mesh's section (its shaded figure: the longest to draw) is drawn beside the rest.
+  std::future<std::string> print = std::async(launch, [&] { return r::printSection(f, scale); });
   html += r::summarySection(f);
   html += r::viewerSection(f);
   html += r::curvesSection(f, scale);
   html += r::meshesSection(f, scale);
-  html += r::printSection(f, scale);
-  html += r::fitSection(f, scale);
+  const std::string fit = r::fitSection(f, scale);
+  html += print.get();
+  html += fit;
   html += r::correctionSection(f);
   html += r::posesSection(f, scale);
   html += r::qualitySection(f);

@@ -12,7 +12,8 @@ namespace bodymodel {
 // The text of report.html for the output folder `folder`. Throws an Input error naming the
 // folder when it holds no bodymodel manifest.json, an Io error naming the file when a file the
 // manifest lists cannot be read or is not what bodymodel writes.
-std::string reportHtml(const std::filesystem::path& folder);
+// threads: 0 every core the machine has; 1 none beside the caller's (the same text either way).
+std::string reportHtml(const std::filesystem::path& folder, int threads = 0);
 
 // Writes `folder`/report.html again from the folder's files: written beside it and renamed over
 // it, so a failure leaves the old report. Errors as reportHtml, and an Io error naming
