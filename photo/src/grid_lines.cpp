@@ -54,17 +54,25 @@ std::vector<RidgeCandidate> ridgeCandidates(const cv::Mat& levelled, double sigm
   darkness.convertTo(s, CV_64F);
   cv::GaussianBlur(s, s, cv::Size(0, 0), sigmaPx, sigmaPx, cv::BORDER_REPLICATE);
   std::vector<RidgeCandidate> candidates;
+  // The Hessian's eigenvalues of a whole row first, in a loop without branches that the
+  // compiler vectorizes (the same arithmetic, so the same values); then the few line pixels.
+  std::vector<double> across(static_cast<std::size_t>(s.cols)), along(static_cast<std::size_t>(s.cols));
   for (int y = 1; y + 1 < s.rows; ++y) {
     const double* up = s.ptr<double>(y - 1);
     const double* row = s.ptr<double>(y);
     const double* down = s.ptr<double>(y + 1);
     for (int x = 1; x + 1 < s.cols; ++x) {
-      const double gx = 0.5 * (row[x + 1] - row[x - 1]), gy = 0.5 * (down[x] - up[x]);
       const double dxx = row[x + 1] - 2.0 * row[x] + row[x - 1], dyy = down[x] - 2.0 * row[x] + up[x];
       const double dxy = 0.25 * (down[x + 1] - down[x - 1] - up[x + 1] + up[x - 1]);
       const double half = 0.5 * (dxx + dyy), disc = std::sqrt(0.25 * (dxx - dyy) * (dxx - dyy) + dxy * dxy);
-      const double l1 = half - disc, l2 = half + disc;  // l1: the most negative curvature, across the line
+      across[x] = half - disc, along[x] = half + disc;  // across: the most negative curvature
+    }
+    for (int x = 1; x + 1 < s.cols; ++x) {
+      const double l1 = across[x], l2 = along[x];
       if (!(l1 < 0.0) || std::abs(l2) > 0.5 * -l1) continue;  // a line, not a blob or a crossing
+      const double gx = 0.5 * (row[x + 1] - row[x - 1]), gy = 0.5 * (down[x] - up[x]);
+      const double dxx = row[x + 1] - 2.0 * row[x] + row[x - 1], dyy = down[x] - 2.0 * row[x] + up[x];
+      const double dxy = 0.25 * (down[x + 1] - down[x - 1] - up[x + 1] + up[x - 1]);
       Eigen::Vector2d n = std::abs(dxx - l1) > std::abs(dyy - l1) ? Eigen::Vector2d(dxy, l1 - dxx) : Eigen::Vector2d(l1 - dyy, dxy);
       if (n.norm() < 1e-12) n = std::abs(dxx) > std::abs(dyy) ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
       n.normalize();
