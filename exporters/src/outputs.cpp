@@ -312,14 +312,17 @@ json dorsalCorrectionJson(const BodyModel& m) {
 }
 
 std::vector<PlannedOutput> plan(const BodyModel& m, int threads) {
-  // The tracking model and the electrosensory tables (the longest to plan) are made beside the rest.
+  // The tracking model, the electrosensory tables and points.json (the longest to plan) are made
+  // beside the rest.
   const std::launch launch = threads > 1 ? std::launch::async : std::launch::deferred;
-  std::future<std::vector<PlannedOutput>> trackingOutputs = std::async(launch, [&m] {
+  const auto planned = [&m](void (*planner)(std::vector<PlannedOutput>&, const BodyModel&)) {
     std::vector<PlannedOutput> t;
-    planTracking(t, m);
-    planElectrosensoryTables(t, m);
+    planner(t, m);
     return t;
-  });
+  };
+  std::future<std::vector<PlannedOutput>> tracking = std::async(launch, planned, planTracking);
+  std::future<std::vector<PlannedOutput>> tables = std::async(launch, planned, planElectrosensoryTables);
+  std::future<std::string> pointsText = std::async(launch, [&m] { return detail::pointsJson(m); });
   std::vector<PlannedOutput> p;
   planGrid(p, m, m.low, "low");
   planGrid(p, m, m.high, "high");
@@ -329,16 +332,17 @@ std::vector<PlannedOutput> plan(const BodyModel& m, int threads) {
   planCorrection(p, m);
   planDorsalCorrection(p, m);
   const std::string curves = curvesJson(m);
+  const std::string points = pointsText.get();
   p.push_back({"curves.json",
                json{{"path", "curves.json"}, {"kind", "curves"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
                0.0, [curves](const fs::path& file) { writeTextFile(file, curves); },
                plainCheck([curves](const fs::path& file) { detail::checkWrittenText(file, curves); })});
-  const std::string points = detail::pointsJson(m);
   p.push_back({"points.json",
                json{{"path", "points.json"}, {"kind", "points"}, {"format", "json"}, {"curves", m.curves.sections.size() + 2}},
                0.0, [points](const fs::path& file) { writeTextFile(file, points); },
                plainCheck([points](const fs::path& file) { detail::checkWrittenText(file, points); })});
-  for (PlannedOutput& o : trackingOutputs.get()) p.push_back(std::move(o));
+  for (auto* outputs : {&tracking, &tables})
+    for (PlannedOutput& o : outputs->get()) p.push_back(std::move(o));
   return p;
 }
 
