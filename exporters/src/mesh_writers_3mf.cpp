@@ -8,6 +8,7 @@
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
+#include <future>
 #include <iterator>
 #include <ostream>
 #include <string>
@@ -36,12 +37,24 @@ constexpr std::string_view kRelationships =
     "</Relationships>\n";
 
 
+constexpr std::size_t kBesideTriangles = 20000;  // meshes this large are formatted on two threads
+
 // The format strings are compiled (FMT_COMPILE): the same text, written in two thirds of the
 // time of one parsed at run time. Each coordinate has 10 significant digits of its double.
 std::string modelXml(const Mesh& mesh, const MeshWriteOptions& options) {
   const auto triangles = detail::splitIntoTriangles(mesh);
+  // A large mesh's triangles are formatted beside its vertices.
+  const bool beside = options.threads != 1 && triangles.size() >= kBesideTriangles;
+  const std::launch launch = beside ? std::launch::async : std::launch::deferred;
+  std::future<std::string> trianglesXml = std::async(launch, [&] {
+    fmt::memory_buffer text;
+    text.reserve(triangles.size() * 45);
+    auto to = std::back_inserter(text);
+    for (const auto& t : triangles) fmt::format_to(to, FMT_COMPILE("<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"/>\n"), t[0], t[1], t[2]);
+    return fmt::to_string(text);
+  });
   fmt::memory_buffer xml;
-  xml.reserve(mesh.vertices.size() * 60 + triangles.size() * 45 + 1024);
+  xml.reserve(mesh.vertices.size() * 60 + triangles.size() * 45 + 1024);  // the triangles' text is appended
   auto out = std::back_inserter(xml);
   fmt::format_to(out,
                  "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -53,7 +66,8 @@ std::string modelXml(const Mesh& mesh, const MeshWriteOptions& options) {
   for (const Eigen::Vector3d& p : mesh.vertices)
     fmt::format_to(out, FMT_COMPILE("<vertex x=\"{:.10g}\" y=\"{:.10g}\" z=\"{:.10g}\"/>\n"), p.x(), p.y(), p.z());
   fmt::format_to(out, "</vertices>\n<triangles>\n");
-  for (const auto& t : triangles) fmt::format_to(out, FMT_COMPILE("<triangle v1=\"{}\" v2=\"{}\" v3=\"{}\"/>\n"), t[0], t[1], t[2]);
+  const std::string trianglesText = trianglesXml.get();
+  xml.append(trianglesText.data(), trianglesText.data() + trianglesText.size());
   fmt::format_to(out, "</triangles>\n</mesh>\n</object>\n</resources>\n<build>\n<item objectid=\"1\"/>\n</build>\n</model>\n");
   return fmt::to_string(xml);
 }
@@ -62,7 +76,7 @@ std::string modelXml(const Mesh& mesh, const MeshWriteOptions& options) {
 
 void write3mf(const Mesh& mesh, std::ostream& out, const MeshWriteOptions& options) {
   detail::checkMeshIndices(mesh);
-  detail::ZipPackage package;
+  detail::ZipPackage package(1, options.threads != 1);
   package.add("[Content_Types].xml", kContentTypes);
   package.add("_rels/.rels", kRelationships);
   package.add("3D/3dmodel.model", modelXml(mesh, options));

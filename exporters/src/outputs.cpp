@@ -86,14 +86,15 @@ std::string fileName(const std::string& stem, OutputFormat format) {
   return stem + "." + toString(format);
 }
 
-MeshWriteOptions meshOptions(const BodyModel& m, OutputFormat format) {
+MeshWriteOptions meshOptions(const BodyModel& m, OutputFormat format, int threads) {
   MeshWriteOptions o;
+  o.threads = threads;
   o.specimen = m.recipe.specimenName();
   o.stlBinary = format != OutputFormat::StlAscii;
   return o;
 }
 
-void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMeshResult& g, const char* name) {
+void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMeshResult& g, const char* name, int threads) {
   const std::string stem = fmt::format("{}-{}x{}", name, g.grid.stations, g.grid.around);
   for (OutputFormat f : m.recipe.formats) {
     if (!isMeshFormat(f)) continue;
@@ -102,7 +103,7 @@ void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMe
                {"vertices", g.validation.vertices}, {"grid", {g.grid.stations, g.grid.around}},
                {"validation", validationJson(g.validation)}};
     plan.push_back({path, std::move(entry), static_cast<double>(g.validation.triangles),
-                    [&m, &g, f](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f)); },
+                    [&m, &g, f, threads](const fs::path& file) { writeMesh(g.mesh, file, meshOptions(m, f, threads)); },
                     meshFileCheck(g.mesh, g.validation)});
     if (f == OutputFormat::Gltf) {  // the buffer the .gltf refers to, written and checked with it
       const std::string buffer = fs::path(path).replace_extension(".bin").string();
@@ -112,7 +113,7 @@ void planGrid(std::vector<PlannedOutput>& plan, const BodyModel& m, const GridMe
   }
 }
 
-void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m) {
+void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m, int threads) {
   const MeshValidation& v = m.print.validation;
   for (OutputFormat f : {OutputFormat::Stl, OutputFormat::StlAscii, OutputFormat::ThreeMf}) {
     if (!m.recipe.formats.count(f)) continue;
@@ -120,7 +121,7 @@ void planPrint(std::vector<PlannedOutput>& plan, const BodyModel& m) {
     json entry{{"path", path}, {"kind", "print-mesh"}, {"format", toString(f)}, {"faces", facesHeld(v, f)},
                {"vertices", v.vertices}, {"validation", validationJson(v)}};
     plan.push_back({path, std::move(entry), static_cast<double>(v.triangles),
-                    [&m, f](const fs::path& file) { writeMesh(m.print.mesh.mesh, file, meshOptions(m, f)); },
+                    [&m, f, threads](const fs::path& file) { writeMesh(m.print.mesh.mesh, file, meshOptions(m, f, threads)); },
                     meshFileCheck(m.print.mesh.mesh, m.print.validation)});
   }
 }
@@ -324,9 +325,9 @@ std::vector<PlannedOutput> plan(const BodyModel& m, int threads) {
   std::future<std::vector<PlannedOutput>> tables = std::async(launch, planned, planElectrosensoryTables);
   std::future<std::string> pointsText = std::async(launch, [&m] { return detail::pointsJson(m); });
   std::vector<PlannedOutput> p;
-  planGrid(p, m, m.low, "low");
-  planGrid(p, m, m.high, "high");
-  planPrint(p, m);
+  planGrid(p, m, m.low, "low", threads);
+  planGrid(p, m, m.high, "high", threads);
+  planPrint(p, m, threads);
   planSolid(p, m);
   planWarnings(p, m);
   planCorrection(p, m);

@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include <cstdint>
+#include <future>
 
 #include "bodymodel/error.hpp"
 
@@ -22,6 +23,7 @@ constexpr unsigned kDeflate = 8;
 constexpr unsigned kVersion = 20;    // 2.0: deflate
 constexpr unsigned kDosTime = 0;     // 00:00:00
 constexpr unsigned kDosDate = 0x21;  // 1980-01-01
+constexpr std::size_t kBesideBytes = 1 << 20;  // entries this large are checksummed on a thread of their own
 
 std::string deflateRaw(std::string_view in, int level) {
   z_stream z{};
@@ -44,9 +46,13 @@ std::string deflateRaw(std::string_view in, int level) {
 void ZipPackage::add(std::string_view name, std::string_view contents) {
   if (contents.size() > 0xffffffffu || body_.size() > 0xffffffffu)
     throw Error(ErrorKind::Internal, "zip package entry over 4 GiB (zip64 is not written)");
+  const auto checksum = [contents] {
+    return static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(contents.data()), static_cast<uInt>(contents.size())));
+  };
+  std::future<std::uint32_t> crcTask =
+      std::async(beside_ && contents.size() >= kBesideBytes ? std::launch::async : std::launch::deferred, checksum);
   const std::string data = deflateRaw(contents, level_);
-  const auto crc = static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(contents.data()),
-                                                    static_cast<uInt>(contents.size())));
+  const std::uint32_t crc = crcTask.get();
   const auto offset = static_cast<std::uint32_t>(body_.size());
   const auto header = [&](std::string& out, bool central) {
     put32(out, central ? 0x02014b50u : 0x04034b50u);

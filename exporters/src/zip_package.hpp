@@ -11,7 +11,8 @@ class ZipPackage {
  public:
   // zlib's level: 1 is about four times faster than the default 6 and makes files a few
   // per cent larger; a mesh package is written far more often than it is shipped.
-  explicit ZipPackage(int compressionLevel = 1) : level_(compressionLevel) {}
+  // besideThreads: a large entry is checksummed on a thread of its own beside its compression.
+  explicit ZipPackage(int compressionLevel = 1, bool besideThreads = true) : level_(compressionLevel), beside_(besideThreads) {}
 
   void add(std::string_view name, std::string_view contents);
   // The whole archive: local entries, central directory, end record.
@@ -19,6 +20,7 @@ class ZipPackage {
 
  private:
   int level_;
+  bool beside_;
   int entries_ = 0;
   std::string body_;       // local headers and data
   std::string directory_;  // central directory records

@@ -222,6 +222,24 @@ TEST_F(MeshWriters, ThreeMfReimportsWithTheSameCountsAndIsReproducible) {
   EXPECT_EQ(back.faces.size(), sphere.triangleCount());
 }
 
+// A large mesh (over 20,000 triangles, and an entry over 1 MB) is formatted and checksummed on
+// two threads unless told otherwise: the bytes must not depend on it.
+TEST_F(MeshWriters, ThreeMfOfALargeMeshIsTheSameOnOneThreadAndOnTwo) {
+  const Mesh large = test::uvSphereMesh(23.456789, 120, 100);
+  ASSERT_GT(large.triangleCount(), 20000u);
+  MeshWriteOptions one = named("large"), two = named("large");
+  one.threads = 1;
+  two.threads = 2;
+  write3mf(large, dir_ / "one.3mf", one);
+  write3mf(large, dir_ / "two.3mf", two);
+  const std::string bytes = readBytes(dir_ / "one.3mf");
+  EXPECT_GT(bytes.size(), 100000u);
+  EXPECT_TRUE(bytes == readBytes(dir_ / "two.3mf")) << "3MF bytes differ between one and two threads";
+  const Mesh back = readMesh(dir_ / "two.3mf");
+  EXPECT_EQ(back.vertices.size(), large.vertices.size());
+  EXPECT_EQ(back.faces.size(), large.triangleCount());
+}
+
 // The bytes of one entry of a zip archive (stored or deflated), found by its local header.
 std::string zipEntry(const std::string& zip, const std::string& name) {
   const auto u16 = [&](std::size_t at) {

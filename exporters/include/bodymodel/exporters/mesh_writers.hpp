@@ -19,6 +19,8 @@ struct MeshWriteOptions {
   std::string specimen;   // named in the file's header or comments; empty → "bodymodel mesh"
   bool stlBinary = true;  // .stl: binary (true) or ASCII (false)
   bool plyBinary = true;  // .ply: binary little-endian (true) or ASCII (false)
+  int threads = 0;        // .3mf: 1 writes on the caller's thread only; otherwise a large mesh is
+                          // formatted and checksummed on two (the same bytes either way)
 };
 
 // Each writer throws bodymodel::Error: Io when the file cannot be written (naming the path),
