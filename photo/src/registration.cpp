@@ -62,10 +62,14 @@ class ClosestOnOutline {
   ClosestOnOutline& operator=(const ClosestOnOutline&) = delete;
   struct Hit {
     Eigen::Vector2d point;
+    Eigen::Vector2d normal;  // of the segment it lies on (unit)
   };
   Hit operator()(const Eigen::Vector2d& q) const {
-    const Kernel::Point_3 c = tree_.closest_point(Kernel::Point_3(q.x(), q.y(), 0.0));
-    return {Eigen::Vector2d(c.x(), c.y())};
+    const auto [c, segment] = tree_.closest_point_and_primitive(Kernel::Point_3(q.x(), q.y(), 0.0));
+    const Eigen::Vector2d a(segment->source().x(), segment->source().y()), b(segment->target().x(), segment->target().y());
+    Eigen::Vector2d n(a.y() - b.y(), b.x() - a.x());
+    n = n.norm() > 0.0 ? Eigen::Vector2d(n.normalized()) : Eigen::Vector2d(0.0, 1.0);
+    return {Eigen::Vector2d(c.x(), c.y()), n};
   }
 
  private:
@@ -177,20 +181,41 @@ Eigen::Matrix3d anchorOnHead(const Eigen::Matrix3d& gridToBody, const Points& ph
   if (head.size() < 10 || edges.x.empty()) return gridToBody;
   const ClosestOnOutline closest(head);  // an open piece: its closing segment runs inside the body, away from the edge
   Eigen::Matrix3d t = gridToBody;
+  // Point-to-line steps (Gauss–Newton on the turn about the pieces' centroid and the shift):
+  // point-to-point steps slide along a curved edge only slowly, and on the short, convex head
+  // they stopped where their start left them (the pitch of one photo differed by 0.004 rad
+  // between two starts).
   for (int it = 0; it < o.iterations; ++it) {
-    std::vector<Eigen::Vector2d> src, dst;
+    std::vector<Eigen::Vector2d> src;
+    std::vector<ClosestOnOutline::Hit> hits;
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
     for (const auto& p : photo) {
       const Eigen::Vector2d q = transform(t, p);
       if (!inHead(q)) continue;
       src.push_back(q);
-      dst.push_back(closest(q).point);
+      hits.push_back(closest(q));
+      centroid += q;
     }
     if (src.size() < 10) break;
-    Eigen::Matrix2Xd a(2, static_cast<Eigen::Index>(src.size())), b(2, static_cast<Eigen::Index>(src.size()));
-    for (std::size_t k = 0; k < src.size(); ++k) a.col(static_cast<Eigen::Index>(k)) = src[k], b.col(static_cast<Eigen::Index>(k)) = dst[k];
-    const Eigen::Matrix3d step = Eigen::umeyama(a, b, false);  // rigid: the scale is the whole outline's
+    centroid /= static_cast<double>(src.size());
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < src.size(); ++k) {
+      const Eigen::Vector2d& n = hits[k].normal;
+      const Eigen::Vector2d d = src[k] - centroid;
+      const Eigen::Vector3d j(n.x(), n.y(), n.dot(Eigen::Vector2d(-d.y(), d.x())));
+      const double r = n.dot(src[k] - hits[k].point);
+      normal += j * j.transpose();
+      rhs -= r * j;
+    }
+    const Eigen::Vector3d delta = normal.ldlt().solve(rhs);
+    if (!delta.allFinite()) break;
+    const Eigen::Rotation2Dd turn(delta[2]);
+    Eigen::Matrix3d step = Eigen::Matrix3d::Identity();
+    step.topLeftCorner<2, 2>() = turn.toRotationMatrix();
+    step.topRightCorner<2, 1>() = centroid - turn.toRotationMatrix() * centroid + delta.head<2>();
     t = step * t;
-    if ((step - Eigen::Matrix3d::Identity()).norm() < 1e-9) break;
+    if (delta.norm() < 1e-10) break;
   }
   return t;
 }
