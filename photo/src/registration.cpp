@@ -158,7 +158,7 @@ std::vector<std::pair<Eigen::Matrix3d, bool>> starts(const Points& photo, const 
 
 enum class View { Lateral, Dorsal };
 
-// Refines the placement (scale kept) on the head: rigid ICP of the photo's dorsal edge and
+// Refines the placement (scale kept) on the head: a rigid point-to-line fit of the photo's dorsal edge and
 // snout against the model's, from the snout to anchorEnd of the length (the belly is left out:
 // a distension starts in the head); on a top photo both edges of the head.
 Eigen::Matrix3d anchorOnHead(const Eigen::Matrix3d& gridToBody, const Points& photo, const Points& model,
@@ -181,6 +181,17 @@ Eigen::Matrix3d anchorOnHead(const Eigen::Matrix3d& gridToBody, const Points& ph
   if (head.size() < 10 || edges.x.empty()) return gridToBody;
   const ClosestOnOutline closest(head);  // an open piece: its closing segment runs inside the body, away from the edge
   Eigen::Matrix3d t = gridToBody;
+  // The mean squared distance of the step's points (those on the head before it) moved by m:
+  // on a fixed set, so that a step cannot gain by moving points off the head.
+  auto meanSquaredDistance = [&](const std::vector<Eigen::Vector2d>& points, const Eigen::Matrix3d& m) {
+    double sum = 0.0;
+    for (const auto& p : points) {
+      const Eigen::Vector2d q = transform(m, p);
+      sum += (closest(q).point - q).squaredNorm();
+    }
+    return sum / static_cast<double>(points.size());
+  };
+  constexpr int kStepHalvings = 12;
   // Point-to-line steps (Gauss–Newton on the turn about the pieces' centroid and the shift):
   // point-to-point steps slide along a curved edge only slowly, and on the short, convex head
   // they stopped where their start left them (the pitch of one photo differed by 0.004 rad
@@ -210,12 +221,19 @@ Eigen::Matrix3d anchorOnHead(const Eigen::Matrix3d& gridToBody, const Points& ph
     }
     const Eigen::Vector3d delta = normal.ldlt().solve(rhs);
     if (!delta.allFinite()) break;
-    const Eigen::Rotation2Dd turn(delta[2]);
-    Eigen::Matrix3d step = Eigen::Matrix3d::Identity();
-    step.topLeftCorner<2, 2>() = turn.toRotationMatrix();
-    step.topRightCorner<2, 1>() = centroid - turn.toRotationMatrix() * centroid + delta.head<2>();
-    t = step * t;
-    if (delta.norm() < 1e-10) break;
+    // A step that does not bring the head's points closer (an outline that is not this fish's,
+    // far from the linearization) is halved until it does, or the fit stops.
+    const double before = meanSquaredDistance(src, Eigen::Matrix3d::Identity());
+    bool taken = false;
+    for (int halving = 0; halving < kStepHalvings && !taken; ++halving) {
+      const Eigen::Vector3d d = std::ldexp(1.0, -halving) * delta;
+      const Eigen::Rotation2Dd turn(d[2]);
+      Eigen::Matrix3d step = Eigen::Matrix3d::Identity();
+      step.topLeftCorner<2, 2>() = turn.toRotationMatrix();
+      step.topRightCorner<2, 1>() = centroid - turn.toRotationMatrix() * centroid + d.head<2>();
+      if (meanSquaredDistance(src, step) <= before) t = step * t, taken = true;
+    }
+    if (!taken || delta.norm() < 1e-10) break;
   }
   return t;
 }

@@ -9,7 +9,7 @@
 // the pairs fitted by Umeyama's similarity each step, so that the cast's distortions do not
 // pull the fit). The best proper placement is the registration; when a mirrored one fits
 // better, the photo shows the other side of the fish (an Input error naming it). Finally the
-// placement is refined (scale kept) by rigid ICP of the photo's snout and dorsal edge on the
+// placement is refined (scale kept) by a rigid point-to-line fit of the photo's snout and dorsal edge on the
 // model's over the head (anchorStart…anchorEndFraction of the length; the belly is left out, a
 // distension may start there): the cast's bends are in the trunk, and the correction is
 // measured from the head, which stays where it was digitized.
