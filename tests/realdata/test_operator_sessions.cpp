@@ -5,7 +5,8 @@
 // the repository; skipped when it is absent).
 //
 // BODYMODEL_PROPERTY_SESSIONS sets the sessions per body (default 10; the CTest label
-// `property` runs 50). BODYMODEL_PROPERTY_KEEP=1 keeps the session folders (their paths are
+// `property` runs 50), BODYMODEL_PROPERTY_FIRST_SEED the first seed (default 1: seeds 1..N).
+// BODYMODEL_PROPERTY_KEEP=1 keeps the session folders (their paths are
 // printed) to look at a failure with `bodymodel check`; BODYMODEL_PROPERTY_VERBOSE=1 prints every
 // built session's figures and where its worst point is.
 #include <gtest/gtest.h>
@@ -47,6 +48,13 @@ int sessionsPerBody() {
   const char* text = std::getenv("BODYMODEL_PROPERTY_SESSIONS");
   const int n = text ? std::atoi(text) : 0;
   return n > 0 ? n : 10;
+}
+
+// The first seed (default 1), to look at one session again without running those before it.
+int firstSeed() {
+  const char* text = std::getenv("BODYMODEL_PROPERTY_FIRST_SEED");
+  const int n = text ? std::atoi(text) : 0;
+  return n > 0 ? n : 1;
 }
 
 // The archerfish file has the body along +z (head at -z), dorsal +y and the width along x.
@@ -124,7 +132,7 @@ TEST_P(OperatorSessions, EveryOperatorBuildsWithinTheFloorOrGetsAnInputError) {
   int built = 0, inputErrors = 0;
   double worstRms = 0.0, worstHausdorff = 0.0, length = 0.0, worstBulge = 0.0;
   std::string worstRmsSession, worstHausdorffSession;
-  for (int seed = 1; seed <= sessions; ++seed) {
+  for (int seed = firstSeed(); seed < firstSeed() + sessions; ++seed) {
     const OperatorSession s = digitizeLikeAnOperator(body->mesh, static_cast<std::uint64_t>(seed), body->style);
     const fs::path recipe = writeSession(s, root / std::to_string(seed));
     length = s.bodyLengthMm;
@@ -174,19 +182,32 @@ std::string testName(const ::testing::TestParamInfo<std::string>& info) {
   return name;
 }
 
+// Outline bodies here build within their floor in all 50 sessions (`BODYMODEL_PROPERTY_SESSIONS=50`):
+// AtlanticMackerel_19.52cm (a second, smaller mackerel) at worst 0.089 % RMS and 0.459 %
+// Hausdorff of its length. Of the 26 outlines, AtlanticMackerel_backbone_* and
+// SkipjackTuna_backbone_41.18cm repeat another entry's body outline value for value, and the
+// *_backboneSkull_* entries are the same fish with a slightly different outline: no bodies of
+// their own (AtlanticMackerel_backboneSkull_26.94cm passes 50 sessions too).
 INSTANTIATE_TEST_SUITE_P(Bodies, OperatorSessions,
-                         ::testing::Values("albifrons", "eel", "stout", "Sardine", "Cod", "AtlanticMackerel_26.94cm"), testName);
+                         ::testing::Values("albifrons", "eel", "stout", "Sardine", "Cod", "AtlanticMackerel_26.94cm",
+                                           "AtlanticMackerel_19.52cm"),
+                         testName);
 
 // Bodies that do not yet build within their floor in every session (disabled in the default
-// suite; the `property` label runs them). The archerfish (its tail's corners are no longer taken
-// for slips): of 50 sessions 42 build and 8 end in a section error at its file:line; 6 of the 42
-// lie 0.302-0.321 mm RMS from the truth, over the 0.3 mm floor (worst Hausdorff 1.42 mm, within
-// 1.5 mm). Behind a last section at 45-53 mm the sweep carries that section's width-to-height
-// ratio (about 0.2) to the tail, which narrows to a blade 0.3 mm wide; one session with 8
-// sections misses at the head as well. The deep or wide-tailed outline bodies:
-// with 8–13 sections the shape between sections and behind the last one misses, in 9–19 of
-// 50 sessions, by up to 0.26 % (RMS) and 1.45 % (Hausdorff) of the length, over the 0.1 % and
-// 0.5 % floors.
+// suite; the `property` label runs them). Figures at 50 sessions, with the tail's width behind
+// the last section following the last two sections (docs/sweep.md, TailWidth):
+// - the archerfish: 42 build and 8 end in a section error at its file:line (as before); 41 of
+//   the 42 lie within the floor (before: 36), seed 32 at 0.313 mm RMS (before 0.321), over the
+//   0.3 mm floor: 8 sections, it misses between sparse sections at the head (7-20 mm) as much as
+//   behind its last section at 53 mm. Worst Hausdorff 1.42 mm, within 1.5 mm.
+// - the deep or wide-tailed outline bodies, with 8-13 sections: StripedBass_205 41 of 50 within
+//   (worst 0.137 % RMS, 0.643 % Hausdorff of the length), SkipjackTuna_41.18cm 41 (0.255 %,
+//   1.447 %), LargemouthBass_620 43 (0.156 %, 0.674 %), over the 0.1 % and 0.5 % floors. They
+//   miss between sparse sections (the tuna where its caudal keels widen while its height drops,
+//   at 85-93 % of the length) and ahead of the first one, where the sweep has only a blend or
+//   the end shape. Other outlines that miss at 10 sessions (before this change): LargemouthBass_627,
+//   StripedBass_628, WhiteCatfish_185, Sandfish_175_Male (at the snout); the _Lateral and
+//   _Broadside entries (width and height swapped: wider than tall) are no fish shape and miss too.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYetWithinTheFloor, OperatorSessions,
                          ::testing::Values("archerfish", "StripedBass_205", "SkipjackTuna_41.18cm", "LargemouthBass_620"), testName);
 
