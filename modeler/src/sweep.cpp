@@ -268,11 +268,19 @@ TailWidth tailWidth(const CompatibleSections& sections, const std::vector<double
   t.lastHeightMm = sections.heights[last];
   t.lastWidthMm = sectionWidthMm(sections.shapes[last], t.lastHeightMm, o.maintainHeight);
   t.minWidthMm = 2.0 * TailWidth::kMinHalfWidthTolerances * o.toleranceMm;
-  const double apart = (t.lastCentre - frameAt(rails, stations[last - 1]).centre).dot(t.towardTip);
-  const double previousHeight = sections.heights[last - 1];
-  const double previousRatio = sectionWidthMm(sections.shapes[last - 1], previousHeight, o.maintainHeight) / previousHeight;
-  if (apart > 1e-6 && t.lastHeightMm > 0.0)
-    t.ratioSlope = std::min(0.0, (t.lastWidthMm / t.lastHeightMm - previousRatio) / apart);
+  // The trend is taken over at least half the distance it is carried (from the last section
+  // back to the nearest one that far ahead, or the first): two sections a few mm apart differ
+  // by their noise, and that carried 85 mm to a knifefish's tail pinched it.
+  std::size_t previous = last - 1;
+  while (previous > 0 && (t.lastCentre - frameAt(rails, stations[previous]).centre).dot(t.towardTip) < 0.5 * t.reachMm) --previous;
+  const double apart = (t.lastCentre - frameAt(rails, stations[previous]).centre).dot(t.towardTip);
+  const double previousHeight = sections.heights[previous];
+  const double previousRatio = sectionWidthMm(sections.shapes[previous], previousHeight, o.maintainHeight) / previousHeight;
+  // A change under kMinTrend of the ratio is the sections' noise (a trunk that only tapers).
+  const double lastRatio = t.lastHeightMm > 0.0 ? t.lastWidthMm / t.lastHeightMm : 0.0;
+  const bool shortTail = t.reachMm <= TailWidth::kMaxTrendReach * rails.meanLength();
+  if (shortTail && apart > 1e-6 && lastRatio < (1.0 - TailWidth::kMinTrend) * previousRatio)
+    t.ratioSlope = (lastRatio - previousRatio) / apart;
   return t;
 }
 
@@ -282,13 +290,11 @@ double TailWidth::factor(const Point3& centre, double heightMm, bool closing) {
   const double behind = std::clamp((centre - lastCentre).dot(towardTip), 0.0, reachMm);
   const double lastRatio = lastWidthMm / lastHeightMm, ratio = std::max(0.0, lastRatio + ratioSlope * behind);
   double f = std::min(1.0, ratio / lastRatio);  // exactly 1 where nothing narrows: the carried shape as before
-  if (narrowestMm < carried) f = std::min(f, narrowestMm / carried);
   f = std::min(1.0, std::max({f, TailWidth::kMinFactor, minWidthMm / carried}));
   // The factor never grows toward the tip either: where the rails run at each other at a blunt
   // tail, the rings crowd into one plane and must nest, each inside the one before (a width
   // held at a floor while the height shrinks would not).
   smallestFactor = std::min(smallestFactor, f);
-  narrowestMm = std::min(narrowestMm, smallestFactor * carried);
   if (!closing) return smallestFactor;
   if (closingHeightMm <= 0.0) closingHeightMm = heightMm, closingFactor = smallestFactor;
   // h (1 - (1 - f0) h / h0) grows with h for f0 >= 1/2 (kMinFactor): the rings nest.

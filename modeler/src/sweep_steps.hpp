@@ -95,8 +95,8 @@ CompatibleSections sampleCompatibleSections(const CurveSet& set, const RailPair&
                                             const SweepOptions& options);
 
 // Behind the last section the rails give the tail's height but nothing gives its width. A
-// careful modeller follows the last two sections: the trend of their width-to-height ratio along
-// the body is carried on toward the tip (a narrowing trend only: a widening one is not
+// careful modeller follows the last sections: the trend of their width-to-height ratio along
+// the body (over at least half the distance to the tip) is carried on toward the tip (a narrowing trend only: a widening one is not
 // extrapolated), and the width never grows again behind the last section, so that a tail that
 // grows taller as it thins into a fin blade is not swept at the trunk's ratio. The two sides of
 // a thin tail stay at least kMinHalfWidthTolerances surface tolerances from its mid-plane, so
@@ -107,7 +107,13 @@ struct TailWidth {
   static constexpr double kMinHalfWidthTolerances = 4.0;
   // At most this much narrower than the carried shape: the trend of two sections is a guess
   // that must not run away, and where the rails close (below) the rings nest only for f0 >= 1/2.
-  static constexpr double kMinFactor = 0.5;
+  static constexpr double kMinFactor = 0.75;
+  // A trend is followed only when the ratio falls by more than this share over its baseline.
+  static constexpr double kMinTrend = 0.10;
+  // ... and only behind a last section at most this share of the rails' length from the tip: a
+  // trend seen at mid body says little of a tail half a body away (a knifefish's, 85 mm of 190,
+  // was pinched, and its top photo no longer registered at scale 1).
+  static constexpr double kMaxTrendReach = 0.4;
   Point3 lastCentre = Point3::Zero();  // the last section's rail centre
   Point3 towardTip = Point3::UnitX();   // unit vector from there to the tail pole
   double reachMm = 0.0;                 // distance from there to the tail pole
