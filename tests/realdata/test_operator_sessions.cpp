@@ -194,20 +194,21 @@ INSTANTIATE_TEST_SUITE_P(Bodies, OperatorSessions,
                          testName);
 
 // Bodies that do not yet build within their floor in every session (disabled in the default
-// suite; the `property` label runs them). Figures at 50 sessions, with the tail's width behind
-// the last section following the last two sections (docs/sweep.md, TailWidth):
-// - the archerfish: 42 build and 8 end in a section error at its file:line (as before); 41 of
-//   the 42 lie within the floor (before: 36), seed 32 at 0.313 mm RMS (before 0.321), over the
-//   0.3 mm floor: 8 sections, it misses between sparse sections at the head (7-20 mm) as much as
-//   behind its last section at 53 mm. Worst Hausdorff 1.42 mm, within 1.5 mm.
-// - the deep or wide-tailed outline bodies, with 8-13 sections: StripedBass_205 41 of 50 within
-//   (worst 0.137 % RMS, 0.643 % Hausdorff of the length), SkipjackTuna_41.18cm 41 (0.255 %,
-//   1.447 %), LargemouthBass_620 43 (0.156 %, 0.674 %), over the 0.1 % and 0.5 % floors. They
-//   miss between sparse sections (the tuna where its caudal keels widen while its height drops,
-//   at 85-93 % of the length) and ahead of the first one, where the sweep has only a blend or
-//   the end shape. Other outlines that miss at 10 sessions (before this change): LargemouthBass_627,
-//   StripedBass_628, WhiteCatfish_185, Sandfish_175_Male (at the snout); the _Lateral and
-//   _Broadside entries (width and height swapped: wider than tall) are no fish shape and miss too.
+// suite; the `property` label runs them). Figures at 50 sessions (BODYMODEL_PROPERTY_SESSIONS=50):
+// - the archerfish: 42 build and 8 end in a section error at its file:line; 36 of the 42 lie
+//   within the floor, 6 at 0.302-0.321 mm RMS (seeds 8, 18, 26, 32, 36, 40), over the 0.3 mm
+//   floor (worst Hausdorff 1.42 mm, within 1.5 mm). Behind a last section at 45-53 mm the sweep
+//   carries that section's width-to-height ratio (about 0.2) to the tail, which narrows to a
+//   blade 0.3 mm wide; seed 32 (8 sections) misses at the head (7-20 mm) as well.
+// - the deep or wide-tailed outline bodies, with 8-13 sections: StripedBass_205 34 of 50 within
+//   (worst 0.145 % RMS, 0.644 % Hausdorff of the length), SkipjackTuna_41.18cm 41 (0.255 %,
+//   1.447 %), LargemouthBass_620 31 (0.165 %, 0.687 %), over the 0.1 % and 0.5 % floors. They
+//   miss behind a last section at 93 % of the length (the ratio keeps falling there), between
+//   sparse sections (the tuna where its caudal keels widen while its height drops, at 85-93 %)
+//   and ahead of the first one.
+// Other outlines that miss at 10 sessions: LargemouthBass_627, StripedBass_628, WhiteCatfish_185,
+// Sandfish_175_Male (at the snout); the _Lateral and _Broadside entries (width and height
+// swapped: wider than tall) are no fish shape and miss too.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYetWithinTheFloor, OperatorSessions,
                          ::testing::Values("archerfish", "StripedBass_205", "SkipjackTuna_41.18cm", "LargemouthBass_620"), testName);
 
