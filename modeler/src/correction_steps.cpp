@@ -62,6 +62,14 @@ Placement placementUncertainty(const std::vector<double>& anchorXs, const Correc
   return out;
 }
 
+Placement headPlacement(std::initializer_list<const FairedCurve*> rails, double L, const CorrectionOptions& o) {
+  std::vector<double> anchor;
+  for (const FairedCurve* rail : rails)
+    for (const DigitizedPoint& p : rail->points)
+      if (p.position.x() >= o.anchorStartFraction * L && p.position.x() <= o.anchorEndFraction * L) anchor.push_back(p.position.x());
+  return placementUncertainty(anchor, o);
+}
+
 void moveCurves(CurveSet& curves, const std::function<Point3(const Point3&)>& map) {
   auto move = [&](FairedCurve& c) {
     for (DigitizedPoint& p : c.points) p.position = map(p.position);

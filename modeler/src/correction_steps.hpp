@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <initializer_list>
 #include <vector>
 
 #include "bodymodel/photo_correction.hpp"
@@ -55,6 +56,9 @@ struct Placement {
   double toleranceAt(double x, double base) const;
 };
 Placement placementUncertainty(const std::vector<double>& anchorXs, const CorrectionOptions& options);
+// The same for the digitized points of `rails` on the head (anchorStart..anchorEndFraction of
+// the body length L), where the registration holds the photo's placement.
+Placement headPlacement(std::initializer_list<const FairedCurve*> rails, double L, const CorrectionOptions& options);
 
 double smoothstep(double t);
 

@@ -235,10 +235,7 @@ CurveCorrection computeCorrection(const CurveSet& curves, const std::vector<Eige
   const std::vector<std::size_t> measured = measureDifferences(out.profile, xs, model, photoOutline, L, options);
   extendBeyondTheMeasuredSpan(out.profile, measured.front(), measured.back(), L);
   // The placement is held on the head's dorsal edge: the dorsal rail's points there.
-  std::vector<double> anchor;
-  for (const DigitizedPoint& p : curves.dorsalRail.points)
-    if (p.position.x() >= options.anchorStartFraction * L && p.position.x() <= options.anchorEndFraction * L) anchor.push_back(p.position.x());
-  const Placement placement = detail::placementUncertainty(anchor, options);
+  const Placement placement = detail::headPlacement({&curves.dorsalRail}, L, options);
   out.tiltUncertainty = placement.tilt;
   gate(out, placement);
   return out;

@@ -293,11 +293,7 @@ WidthCorrection computeWidthCorrection(const CurveSet& curves, const std::vector
   const TopDifferences t = measureTop(out, xs, model, photoOutline, L, measureToMm, options);
   // Step 3: the placement's uncertainty: the top view is held on the head, whose midline in y
   // both rails carry.
-  std::vector<double> anchor;
-  for (const FairedCurve* rail : {&curves.dorsalRail, &curves.ventralRail})
-    for (const DigitizedPoint& p : rail->points)
-      if (p.position.x() >= options.anchorStartFraction * L && p.position.x() <= options.anchorEndFraction * L) anchor.push_back(p.position.x());
-  const detail::Placement placement = detail::placementUncertainty(anchor, options);
+  const detail::Placement placement = detail::headPlacement({&curves.dorsalRail, &curves.ventralRail}, L, options);
   out.tiltUncertainty = placement.tilt;
   // The midline, smoothed (its direction is the sections' lean); the gate (lobeShares) for the
   // bend and the width each.
