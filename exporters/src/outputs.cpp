@@ -504,6 +504,19 @@ std::string manifestJson(const BodyModel& m, double writeMs) {
   return manifestText(m, entries, writeMs);
 }
 
+void refuseUnprintableModel(const BodyModel& m, const fs::path& dir, const WriteOptions& options) {
+  const auto problem = printMeshProblem(m);
+  if (!problem) return;
+  const fs::path output = fs::weakly_canonical(fs::absolute(dir));
+  std::string kept;
+  if (!output.filename().empty() && output.filename() != "." && output.filename() != "..") {
+    const fs::path failed = output.parent_path() / (output.filename().string() + ".failed");
+    writeOutputs(m, failed, options);
+    kept = fmt::format("; everything made is in {} to look at (print.stl shows where, manifest.json has the figures)", failed.string());
+  }
+  throw Error(ErrorKind::Geometry, *problem + kept + "; nothing was written to " + dir.string(), printMeshProblemSource(m));
+}
+
 std::optional<std::vector<std::string>> earlierBuildOutput(const fs::path& folder) {
   std::ifstream in(folder / "manifest.json", std::ios::binary);
   if (!in) return std::nullopt;

@@ -74,19 +74,9 @@ void runBuild(const BuildArguments& a) {
   WriteOptions write;
   write.threads = a.jobs;
   write.force = a.force;
-  if (const auto problem = printMeshProblem(model)) {
-    // A print mesh that cannot be printed is no output; what was made goes beside it, so that
-    // the user can look at the fold (print.stl) and the figures (manifest.json).
-    namespace fs = std::filesystem;
-    const fs::path output = fs::weakly_canonical(fs::absolute(a.output));
-    std::string kept;
-    if (!output.filename().empty() && output.filename() != "." && output.filename() != "..") {
-      const fs::path failed = output.parent_path() / (output.filename().string() + ".failed");
-      writeOutputs(model, failed, write);
-      kept = fmt::format("; everything made is in {} to look at (print.stl shows where, manifest.json has the figures)", failed.string());
-    }
-    throw Error(ErrorKind::Geometry, *problem + kept + "; nothing was written to " + a.output, printMeshProblemSource(model));
-  }
+  // A print mesh that cannot be printed is no output; what was made goes beside it, so that
+  // the user can look at the fold (print.stl) and the figures (manifest.json).
+  refuseUnprintableModel(model, a.output, write);
   if (progress) progress->stageStarted("write");
   const auto start = std::chrono::steady_clock::now();
   const auto files = writeOutputs(model, a.output, write);

@@ -18,6 +18,7 @@
 #include "output_folder_support.hpp"
 #include "bodymodel/exporters/outputs.hpp"
 #include "bodymodel/importers/mesh_reader.hpp"
+#include "bodymodel/mesh_validation.hpp"
 #include "bodymodel/pipeline.hpp"
 
 using namespace bodymodel;
@@ -180,6 +181,66 @@ TEST(Outputs, AModelThatStoppedEarlyIsRefused) {
   const fs::path out = scratch("partial");
   EXPECT_THROW(writeOutputs(partial, out), Error);
   EXPECT_FALSE(fs::exists(out));
+}
+
+// The sample's model with its print mesh folded through itself: the dorsal vertex nearest
+// mid-body pushed down through the belly, and the mesh validated again (a real fold).
+BodyModel withFoldedPrintMesh() {
+  BodyModel m = sample();
+  Mesh& mesh = m.print.mesh.mesh;
+  const double middle = 0.5 * m.curves.bodyLengthMm;
+  std::size_t top = 0;
+  double lowest = 0.0;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Point3& v = mesh.vertices[i];
+    if (std::abs(v.x() - middle) < 3.0 && v.z() > mesh.vertices[top].z()) top = i;
+    lowest = std::min(lowest, v.z());
+  }
+  mesh.vertices[top].z() = lowest - 2.0;
+  m.print.validation = validateMesh(mesh);
+  return m;
+}
+
+TEST(Outputs, AnUnprintableModelWritesNothingToItsFolderAndKeepsWhatItMadeBesideIt) {
+  const BodyModel folded = withFoldedPrintMesh();
+  ASSERT_TRUE(folded.print.validation.selfIntersecting);
+  ASSERT_TRUE(printMeshProblem(folded).has_value());
+  // An earlier build in the folder stays as it was.
+  const fs::path out = scratch("unprintable"), failed = out.string() + ".failed";
+  fs::remove_all(failed);
+  writeOutputs(sample(), out);
+  const std::string before = bodymodel::test::fileBytes(out / "manifest.json");
+  try {
+    refuseUnprintableModel(folded, out);
+    FAIL() << "an unprintable model was let through";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Geometry);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("the print mesh cannot be printed: it intersects itself near x = "), std::string::npos) << what;
+    EXPECT_NE(what.find("self-intersecting true"), std::string::npos) << what;
+    EXPECT_NE(what.find("everything made is in " + fs::weakly_canonical(failed).string()), std::string::npos) << what;
+    EXPECT_NE(what.find("nothing was written to " + out.string()), std::string::npos) << what;
+    // Named at the label line of the section nearest the fold, in the session file.
+    EXPECT_EQ(fs::path(e.where().file).filename(), "session.txt") << what;
+    EXPECT_GT(e.where().line, 0u) << what;
+  }
+  EXPECT_EQ(bodymodel::test::fileBytes(out / "manifest.json"), before);
+  ASSERT_TRUE(fs::exists(failed / "print.stl"));
+  EXPECT_EQ(readMesh(failed / "print.stl").vertices.size(), folded.print.mesh.mesh.vertices.size());
+  nlohmann::json m;
+  std::ifstream(failed / "manifest.json") >> m;
+  ASSERT_TRUE(output(m, "print.stl"));
+  EXPECT_EQ((*output(m, "print.stl"))["validation"]["self_intersecting"], true);
+  EXPECT_EQ(m["quality"]["print"]["self_intersecting"], true);
+  fs::remove_all(out);
+  fs::remove_all(failed);
+}
+
+TEST(Outputs, APrintableModelIsLetThroughWithNothingWritten) {
+  const fs::path out = scratch("printable"), failed = out.string() + ".failed";
+  refuseUnprintableModel(sample(), out);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(failed));
 }
 
 // Each mesh file's entry says what the file holds: triangles in STL, 3MF and glTF (a quad is two),

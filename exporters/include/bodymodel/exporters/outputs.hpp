@@ -44,6 +44,14 @@ struct WriteOptions {
 // `dir`) that could not be written or does not read back as meant, with the OS's reason.
 std::vector<std::string> writeOutputs(const BodyModel& model, const std::filesystem::path& dir, const WriteOptions& options = {});
 
+// A model whose print mesh cannot be printed (printMeshProblem) is no output: nothing is
+// written to `dir`, and everything it made is written by writeOutputs' rules to `dir`.failed
+// beside it, to look at (print.stl shows the fold, manifest.json has the figures). Throws the
+// Geometry error that says so (where the mesh folds, at the nearest section's line, and the
+// folder kept); returns without writing anything when the print mesh is fine. `dir` the
+// current folder or one above it keeps nothing (it has no name to add ".failed" to).
+void refuseUnprintableModel(const BodyModel& model, const std::filesystem::path& dir, const WriteOptions& options = {});
+
 // The text of manifest.json for `model` as writeOutputs names its files; `writeMs` is
 // recorded as the "write" stage.
 std::string manifestJson(const BodyModel& model, double writeMs = 0.0);
