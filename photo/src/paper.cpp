@@ -30,7 +30,7 @@ cv::Mat toMat(const Image& image) {
   return cv::Mat(image.height, image.width, CV_32FC1, const_cast<float*>(image.grey.data()));
 }
 
-cv::Mat normalizedToPaper(const cv::Mat& grey) {
+void normalizedToPaper(const cv::Mat& grey, float* out) {
   const int bx = std::max(1, (grey.cols + kBlockPx - 1) / kBlockPx), by = std::max(1, (grey.rows + kBlockPx - 1) / kBlockPx);
   cv::Mat blocks(by, bx, CV_64FC1);
   std::vector<float> values;
@@ -78,15 +78,14 @@ cv::Mat normalizedToPaper(const cv::Mat& grey) {
   cv::Mat level;
   cv::resize(blocks, level, cv::Size(bx * kBlockPx, by * kBlockPx), 0, 0, cv::INTER_LINEAR);
   level = level(cv::Rect(0, 0, grey.cols, grey.rows));
-  // One pass, in double as the level is: no photo-sized temporaries to allocate and fault in.
-  cv::Mat out(grey.size(), CV_32FC1);
+  // One pass, in double as the level is, straight into the caller's pixels: no photo-sized
+  // temporaries to allocate and fault in.
   for (int y = 0; y < grey.rows; ++y) {
     const float* in = grey.ptr<float>(y);
     const double* paperLevel = level.ptr<double>(y);
-    float* row = out.ptr<float>(y);
+    float* row = out + static_cast<std::size_t>(y) * static_cast<std::size_t>(grey.cols);
     for (int x = 0; x < grey.cols; ++x) row[x] = static_cast<float>(static_cast<double>(in[x]) / std::max(paperLevel[x], 1e-3));
   }
-  return out;
 }
 
 cv::Mat levelledView(const LevelledPhoto& levelled, const Image& photo) {
@@ -113,8 +112,8 @@ LevelledPhoto levelToPaper(const Image& photo) {
   LevelledPhoto out;
   out.width = photo.width, out.height = photo.height;
   if (photo.width <= 0 || photo.height <= 0) return out;
-  const cv::Mat normalized = detail::normalizedToPaper(detail::toMat(photo));
-  out.grey.assign(normalized.ptr<float>(0), normalized.ptr<float>(0) + normalized.total());
+  out.grey.resize(static_cast<std::size_t>(photo.width) * static_cast<std::size_t>(photo.height));
+  detail::normalizedToPaper(detail::toMat(photo), out.grey.data());
   return out;
 }
 

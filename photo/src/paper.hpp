@@ -10,8 +10,8 @@ namespace bodymodel::photo::detail {
 
 cv::Mat toMat(const Image& image);  // CV_32FC1, a read-only view of the image's pixels (no copy)
 
-// grey / paper level (photo::levelToPaper), CV_32FC1.
-cv::Mat normalizedToPaper(const cv::Mat& grey);
+// grey / paper level (photo::levelToPaper) into `out`, grey.total() floats, row-major.
+void normalizedToPaper(const cv::Mat& grey, float* out);
 
 // A read-only view of a levelled photo, after checking that it was levelled from `photo`
 // (its size); an Internal error otherwise.
