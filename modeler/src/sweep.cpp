@@ -48,9 +48,13 @@ void checkContactOrder(const CurveSet& set, const std::vector<double>& aD, const
     }
 }
 
+constexpr double kThinSectionMm = 2.0;  // a section narrower than this is "thin" in the fold's hint
+
 // The blend stays free of folds only if every section is star-shaped around the midpoint of
 // its rail contacts: the angle around it must grow with u.
-void checkStarShaped(const FairedCurve& s, const std::vector<Point3>& local) {
+// `widthMm`: the section's width across its rail frame, for the hint: a thin section (a tail's
+// blade) is folded by the stylus's own scatter, which the user cannot fix point by point.
+void checkStarShaped(const FairedCurve& s, const std::vector<Point3>& local, double widthMm) {
   const int samples = static_cast<int>(local.size());
   double previous = 0.0;
   for (int j = 1; j <= samples; ++j) {
@@ -60,7 +64,11 @@ void checkStarShaped(const FairedCurve& s, const std::vector<Point3>& local) {
     if (j == samples) angle = 2 * M_PI;
     if (angle <= previous - 1e-9)
       throwGeometryError(fmt::format("section '{}' folds back on itself seen from the midpoint of its rail contacts (near u = {:.2f}); "
-                                     "the swept surface would self-intersect", s.name, double(j) / samples), s.source);
+                                     "the swept surface would self-intersect. It is {:.2f} mm wide{}", s.name, double(j) / samples,
+                                     widthMm, widthMm < kThinSectionMm ? ": so thin a section is folded by the stylus's own scatter; "
+                                     "leave it out of the session (the sweep carries its neighbour's shape) or trace it again "
+                                     "with the stylus held in the section's plane" : ": trace it again so that it runs once around "
+                                     "its rail contacts' midpoint, or leave it out"), s.source);
     previous = std::max(previous, angle);
   }
 }
@@ -201,6 +209,15 @@ Frame frameAt(const RailPair& rails, double v) {
   return f;
 }
 
+namespace {
+// Width of a section across its rail frame (e_y), mm.
+double sectionWidthMm(const SectionShape& shape, double heightMm, bool maintainHeight) {
+  double lo = 0.0, hi = 0.0;
+  for (const Point3& q : shape.local) lo = std::min(lo, q.y()), hi = std::max(hi, q.y());
+  return (hi - lo) * (maintainHeight ? 1.0 : heightMm);
+}
+}  // namespace
+
 SectionShape sampleSection(const FairedCurve& s, const Frame& f, const Point3& dorsalPoint, const Point3& ventralPoint,
                            int samples, bool maintainHeight) {
   const Geom_BSplineCurve& c = *s.curve;
@@ -233,7 +250,7 @@ SectionShape sampleSection(const FairedCurve& s, const Frame& f, const Point3& d
     if (maintainHeight) shape.local.push_back({r.dot(f.ex), r.dot(f.ey), r.dot(f.ez) / f.height});
     else shape.local.push_back(Point3(r.dot(f.ex), r.dot(f.ey), r.dot(f.ez)) / f.height);
   }
-  checkStarShaped(s, shape.local);
+  checkStarShaped(s, shape.local, sectionWidthMm(shape, f.height, maintainHeight));
   return shape;
 }
 
@@ -247,6 +264,49 @@ CompatibleSections sampleCompatibleSections(const CurveSet& set, const RailPair&
     out.heights.push_back(f.height);
   }
   return out;
+}
+
+TailWidth tailWidth(const CompatibleSections& sections, const std::vector<double>& stations, const RailPair& rails,
+                    const Point3& tail, const SweepOptions& o) {
+  TailWidth t;
+  const std::size_t last = sections.shapes.size() - 1;
+  t.lastCentre = frameAt(rails, stations[last]).centre;
+  t.reachMm = (tail - t.lastCentre).norm();
+  if (t.reachMm > 1e-9) t.towardTip = (tail - t.lastCentre) / t.reachMm;
+  t.lastHeightMm = sections.heights[last];
+  t.lastWidthMm = sectionWidthMm(sections.shapes[last], t.lastHeightMm, o.maintainHeight);
+  t.minWidthMm = 2.0 * TailWidth::kMinHalfWidthTolerances * o.toleranceMm;
+  // The trend is taken over at least half the distance it is carried (from the last section
+  // back to the nearest one that far ahead, or the first): two sections a few mm apart differ
+  // by their noise, and that carried 85 mm to a knifefish's tail pinched it.
+  std::size_t previous = last - 1;
+  while (previous > 0 && (t.lastCentre - frameAt(rails, stations[previous]).centre).dot(t.towardTip) < 0.5 * t.reachMm) --previous;
+  const double apart = (t.lastCentre - frameAt(rails, stations[previous]).centre).dot(t.towardTip);
+  const double previousHeight = sections.heights[previous];
+  const double previousRatio = sectionWidthMm(sections.shapes[previous], previousHeight, o.maintainHeight) / previousHeight;
+  // A change under kMinTrend of the ratio is the sections' noise (a trunk that only tapers).
+  const double lastRatio = t.lastHeightMm > 0.0 ? t.lastWidthMm / t.lastHeightMm : 0.0;
+  const bool shortTail = t.reachMm <= TailWidth::kMaxTrendReach * rails.meanLength();
+  if (shortTail && apart > 1e-6 && lastRatio < (1.0 - TailWidth::kMinTrend) * previousRatio)
+    t.ratioSlope = (lastRatio - previousRatio) / apart;
+  return t;
+}
+
+double TailWidth::factor(const Point3& centre, double heightMm, bool closing) {
+  const double carried = lastHeightMm > 0.0 ? lastWidthMm * heightMm / lastHeightMm : 0.0;  // the ratio kept
+  if (carried <= 0.0) return 1.0;
+  const double behind = std::clamp((centre - lastCentre).dot(towardTip), 0.0, reachMm);
+  const double lastRatio = lastWidthMm / lastHeightMm, ratio = std::max(0.0, lastRatio + ratioSlope * behind);
+  double f = std::min(1.0, ratio / lastRatio);  // exactly 1 where nothing narrows: the carried shape as before
+  f = std::min(1.0, std::max({f, TailWidth::kMinFactor, minWidthMm / carried}));
+  // The factor never grows toward the tip either: where the rails run at each other at a blunt
+  // tail, the rings crowd into one plane and must nest, each inside the one before (a width
+  // held at a floor while the height shrinks would not).
+  smallestFactor = std::min(smallestFactor, f);
+  if (!closing) return smallestFactor;
+  if (closingHeightMm <= 0.0) closingHeightMm = heightMm, closingFactor = smallestFactor;
+  // h (1 - (1 - f0) h / h0) grows with h for f0 >= 1/2 (kMinFactor): the rings nest.
+  return 1.0 - (1.0 - closingFactor) * std::min(1.0, heightMm / closingHeightMm);
 }
 
 std::vector<double> sweptRows(double meanRailLengthMm, const std::vector<double>& stations, double sampleSpacingMm) {
@@ -277,6 +337,7 @@ SweptGrid buildSweptGrid(const RailPair& rails, const CompatibleSections& sectio
   // the pole (a fold at the tail tip; meshes reaching beyond the body length).
   const Point3 firstCentre = frameAt(rails, firstStation).centre, lastCentre = frameAt(rails, lastStation).centre;
   const double firstReach = (firstCentre - g.snout).norm(), lastReach = (lastCentre - g.tail).norm();
+  TailWidth tail = tailWidth(sections, stations, rails, g.tail, o);
   for (Eigen::Index r = 0; r < rCount; ++r) {
     const double v = g.rows[static_cast<std::size_t>(r)];
     if (r == 0 || r == rCount - 1) {
@@ -295,6 +356,9 @@ SweptGrid buildSweptGrid(const RailPair& rails, const CompatibleSections& sectio
     double widthScale = 1.0;
     if (o.maintainHeight && v < firstStation) widthScale = f.height / sections.heights.front();
     if (o.maintainHeight && v > lastStation) widthScale = f.height / sections.heights.back();
+    // Behind the last section the width follows the last sections' trend (TailWidth).
+    const double tailWidth = o.tailWidthTrend && v > lastStation ? tail.factor(f.centre, f.height, v > 1.0 - rails.poleBlend()) : 1.0;
+    widthScale *= tailWidth;
     // mm of local x at this row: the section's own scale inside, the end section's faded beyond.
     double alongScale = o.maintainHeight ? 1.0 : f.height, reach = 0.0, fade = 1.0;
     if (v < firstStation || v > lastStation) {
@@ -310,7 +374,7 @@ SweptGrid buildSweptGrid(const RailPair& rails, const CompatibleSections& sectio
       if (reach > 0.0) along = std::clamp(along, -0.5 * reach, 0.5 * reach) * fade;  // never past the pole
       const Point3 p = o.maintainHeight
                            ? Point3(f.centre + along * f.ex + widthScale * q.y() * f.ey + f.height * q.z() * f.ez)
-                           : Point3(f.centre + along * f.ex + f.height * (q.y() * f.ey + q.z() * f.ez));
+                           : Point3(f.centre + along * f.ex + f.height * (tailWidth * q.y() * f.ey + q.z() * f.ez));
       for (int c = 0; c < 3; ++c) g.xyz[c](r, j) = p[c];
     }
   }

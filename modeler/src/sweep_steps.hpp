@@ -47,6 +47,8 @@ class RailPair {
   Point3 dorsal(double v) const { return rawDorsal(v) - endPull(v, dorsalEnds_); }
   Point3 ventral(double v) const { return rawVentral(v) - endPull(v, ventralEnds_); }
   double meanLength() const { return 0.5 * (dorsalLength_.length() + ventralLength_.length()); }
+  // The v span at each end over which the rails are pulled onto the tips.
+  double poleBlend() const { return closeLength_; }
 
  private:
   static constexpr double kPoleBlendMm = 6.0;  // rails are pulled onto the frame's tips over this length at each end
@@ -91,6 +93,50 @@ struct CompatibleSections {
 };
 CompatibleSections sampleCompatibleSections(const CurveSet& set, const RailPair& rails, const std::vector<double>& stations,
                                             const SweepOptions& options);
+
+// Behind the last section the rails give the tail's height but nothing gives its width. A
+// careful modeller follows the last sections: the trend of their width-to-height ratio along
+// the body (over at least half the distance to the tip) is carried on toward the tip (a
+// narrowing trend only: a widening one is not extrapolated), so that a tail that stays tall as
+// it thins into a fin blade is not swept at the trunk's ratio. The factor on the carried width
+// never grows toward the tip; the two sides of a thin tail stay at least
+// kMinHalfWidthTolerances surface tolerances from its mid-plane, so that a fit within the
+// tolerance cannot cross them; where the rails close at the tip, the width closes with them as
+// before (the factor returns to 1 with the rail spacing, so that the last rings nest).
+// SweepOptions::tailWidthTrend = false carries the last section's shape instead.
+struct TailWidth {
+  static constexpr double kMinHalfWidthTolerances = 4.0;
+  // At most this much narrower than the carried shape: the trend of two sections is a guess
+  // that must not run away (a cast's own width change over its trunk reads as a trend), and
+  // where the rails close (below) the rings nest only for f0 >= 1/2.
+  static constexpr double kMinFactor = 0.75;
+  // A trend is followed only when the ratio falls by more than this share over its baseline.
+  static constexpr double kMinTrend = 0.10;
+  // ... and only behind a last section at most this share of the rails' length from the tip: a
+  // trend seen at mid body says little of a tail half a body away (a knifefish's, 85 mm of 190,
+  // was pinched, and its top photo no longer registered at scale 1).
+  static constexpr double kMaxTrendReach = 0.4;
+  Point3 lastCentre = Point3::Zero();  // the last section's rail centre
+  Point3 towardTip = Point3::UnitX();   // unit vector from there to the tail pole
+  double reachMm = 0.0;                 // distance from there to the tail pole
+  double lastWidthMm = 0.0;             // the last section's width across its rail frame (e_y)
+  double lastHeightMm = 0.0;            // its rail spacing
+  double ratioSlope = 0.0;              // change of width/height per mm toward the tip (<= 0)
+  double minWidthMm = 0.0;
+  double smallestFactor = 1.0;          // the smallest factor so far (it never grows again)
+  double closingHeightMm = 0.0;         // rail spacing and factor where the rails began to close
+  double closingFactor = 1.0;
+  // The factor (<= 1) on the carried section's width at the next ring behind the last section
+  // (rings in order toward the tail), with this rail centre and spacing. `closing`: the ring is
+  // where the rails are pulled onto the tail tip (RailPair::poleBlend); there the factor returns
+  // to 1 with the rail spacing (1 - (1 - f0) h / h0), so that the rings still nest and the tip
+  // closes as it did without the taper: at a blunt tip the surface can fold a little past the
+  // tip (beyond_rails), and with its two sides brought closer there the print mesh crossed
+  // itself (archerfish sessions 15, 26 and 33 of the property tests, with tapers to the tip).
+  double factor(const Point3& centre, double heightMm, bool closing = false);
+};
+TailWidth tailWidth(const CompatibleSections& sections, const std::vector<double>& stations, const RailPair& rails,
+                    const Point3& tail, const SweepOptions& options);
 
 // Rows of the swept grid: v about sampleSpacingMm apart along the rails (at least 40 intervals),
 // one exactly at every station and 11 more inside every interval between stations.

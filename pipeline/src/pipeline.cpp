@@ -244,7 +244,12 @@ DorsalPhotoCorrection correctAgainstDorsalPhoto(const std::filesystem::path& fil
   photo::RegistrationOptions registrationOptions;
   registrationOptions.anchorStartFraction = options.anchorStartFraction;
   registrationOptions.anchorEndFraction = options.anchorEndFraction;
-  const SweepOptions& sweep = recipe.sweep;
+  // The photo is compared with what was digitized: behind the last section the sweep's width is
+  // a guess from the last sections' trend (docs/sweep.md), which the cast's own width change
+  // there would make (a trunk widened 18 % narrowed the stout's tail, and pulled the photo's
+  // scale to 1.0068), so the registration and the measurement carry the last section instead.
+  SweepOptions sweep = recipe.sweep;
+  sweep.tailWidthTrend = false;
   // The silhouette loses a tail thinner than the grid lines' opening: the model's projection is
   // registered without it (with its length), and the photo's length is measured the same way.
   const double narrowMm = kNarrowTailFactor * photo::SilhouetteOptions{}.maxLineWidthPx / calibration.pxPerMm;
@@ -308,7 +313,7 @@ DorsalPhotoCorrection correctAgainstDorsalPhoto(const std::filesystem::path& fil
     if (c.applied) applyWidthCorrection(after, c.correction);
     const Eigen::Matrix3d bodyToGrid = registration.gridToBody.inverse();
     auto onPhoto = [&](const CurveSet& set) {
-      std::vector<Eigen::Vector2d> grid = transformed(bodyToGrid, dorsalProjection(set, sweep));
+      std::vector<Eigen::Vector2d> grid = transformed(bodyToGrid, dorsalProjection(set, recipe.sweep));  // as built
       return profile ? photo::applyParallax(grid, calibration, *profile, parallax) : grid;
     };
     c.figurePng = photo::renderCorrectionFigure(image, calibration, silhouette.outlinePx, onPhoto(curves), onPhoto(after)).png;

@@ -213,6 +213,30 @@ TEST(SweepBadInput, AFoldedSectionIsAClearErrorNamingIt) {
     EXPECT_NE(what.find("synthetic.txt:" + std::to_string(s.curves[4].source.line)), std::string::npos) << what;
     EXPECT_NE(what.find("folds back on itself"), std::string::npos) << what;
     EXPECT_NE(what.find("would self-intersect"), std::string::npos) << what;
+    EXPECT_NE(what.find("trace it again so that it runs once around"), std::string::npos) << what;
+  }
+}
+
+// A tail's blade, a section under 2 mm wide, folded: the hint says why, and what to do.
+TEST(SweepBadInput, AThinFoldedSectionIsToldToBeLeftOutOrTracedAgain) {
+  DigitizedSession s = makeSpindleSession();
+  auto& ring = s.curves[4].points;
+  double centreY = 0.0, lo = 1e300, hi = -1e300;
+  for (const auto& p : ring) centreY += p.position.y() / static_cast<double>(ring.size());
+  for (auto& p : ring) {
+    p.position.y() = centreY + 0.1 * (p.position.y() - centreY);
+    lo = std::min(lo, p.position.y()), hi = std::max(hi, p.position.y());
+  }
+  ASSERT_LT(hi - lo, 2.0);
+  std::reverse(ring.begin() + 4, ring.begin() + 10);
+  try {
+    sweepSurface(buildCurveSet(s));
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("synthetic.txt:" + std::to_string(s.curves[4].source.line)), std::string::npos) << what;
+    EXPECT_NE(what.find("folds back on itself"), std::string::npos) << what;
+    EXPECT_NE(what.find("mm wide: so thin a section is folded by the stylus's own scatter; leave it out"), std::string::npos) << what;
   }
 }
 

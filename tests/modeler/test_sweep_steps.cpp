@@ -105,5 +105,48 @@ TEST(SweepSteps, TheGridReproducesEverySectionAtItsStationAndTheFitTheGrid) {
   EXPECT_GT(fixed.gridFitMaxMm, automatic.gridFitMaxMm) << "fewer control points fit the grid less closely";
 }
 
+TEST(SweepSteps, BehindTheLastSectionTheWidthFollowsTheLastSectionsRatioAndNeverGrowsAgain) {
+  TailWidth t;  // a last section 10 mm wide and 20 mm tall, 40 mm from the tail tip
+  t.lastCentre = Point3(100, 0, 0);
+  t.towardTip = Point3::UnitX();
+  t.reachMm = 40.0;
+  t.lastWidthMm = 10.0;
+  t.lastHeightMm = 20.0;
+  t.ratioSlope = -0.01;  // width/height 0.5 there, falling by 0.1 every 10 mm
+  t.minWidthMm = 0.4;
+  TailWidth blade = t;
+  blade.ratioSlope = -0.02;  // no width left 25 mm behind
+  const double f0 = TailWidth::kMinFactor;
+  EXPECT_NEAR(blade.factor(Point3(130, 0, 0), 10.0), f0, 1e-12) << "never thinner than kMinFactor of the carried shape";
+  EXPECT_NEAR(blade.factor(Point3(139, 0, 0), 5.0), f0, 1e-12) << "as the rails close the factor holds: the rings nest";
+  EXPECT_NEAR(blade.factor(Point3(139.5, 0, 0), 4.0, true), f0, 1e-12) << "where the rails close";
+  EXPECT_NEAR(blade.factor(Point3(139.8, 0, 0), 2.0, true), 1.0 - (1.0 - f0) * 0.5, 1e-12) << "... the factor returns to 1 with the height";
+  EXPECT_NEAR(blade.factor(Point3(139.9, 0, 0), 0.0, true), 1.0, 1e-12);
+  blade = t;
+  blade.ratioSlope = -0.02;
+  blade.lastWidthMm = 0.5;  // a last section 0.5 mm wide, 20 mm tall: carried, 0.5 mm
+  EXPECT_NEAR(blade.factor(Point3(120, 0, 0), 20.0), 0.4 / 0.5, 1e-12) << "a tall blade keeps its two sides apart";
+  EXPECT_DOUBLE_EQ(t.factor(Point3(100, 0, 0), 20.0), 1.0) << "the last section itself";
+  EXPECT_NEAR(t.factor(Point3(110, 0, 0), 10.0), 0.4 / 0.5, 1e-12) << "the height from the rails, the ratio from the trend";
+  EXPECT_NEAR(t.factor(Point3(120, 0, 0), 16.0), f0, 1e-12) << "the trend (0.3 / 0.5) held at kMinFactor";
+  EXPECT_NEAR(t.factor(Point3(135, 0, 0), 0.8), f0, 1e-12) << "the two sides' floor (0.4 mm, over the carried 0.4 mm) does not widen it again";
+  EXPECT_NEAR(t.factor(Point3(140, 0, 0), 0.2), f0, 1e-12) << "where the rails close, the width closes with them";
+
+  // On the spindle every section has one shape (its ratio does not change): the ratio is
+  // carried, and the width shrinks with the rails as before.
+  const CurveSet& set = spindle();
+  const RailPair rails(set);
+  const std::vector<double> v = rails.stations();
+  SweepOptions o;
+  const CompatibleSections c = sampleCompatibleSections(set, rails, v, o);
+  TailWidth spindleTail = tailWidth(c, v, rails, rails.dorsal(1.0), o);
+  EXPECT_NEAR(spindleTail.minWidthMm, 8 * o.toleranceMm, 1e-12);
+  EXPECT_LE(spindleTail.ratioSlope, 0.0);
+  for (double w = v.back(); w < 1.0; w += 0.01) {
+    const Frame f = frameAt(rails, w);
+    EXPECT_NEAR(spindleTail.factor(f.centre, f.height), 1.0, 0.02) << w;
+  }
+}
+
 }  // namespace
 }  // namespace bodymodel::detail

@@ -182,34 +182,38 @@ std::string testName(const ::testing::TestParamInfo<std::string>& info) {
   return name;
 }
 
-// Outline bodies here build within their floor in all 50 sessions (`BODYMODEL_PROPERTY_SESSIONS=50`):
-// AtlanticMackerel_19.52cm (a second, smaller mackerel) at worst 0.089 % RMS and 0.459 %
-// Hausdorff of its length. Of the 26 outlines, AtlanticMackerel_backbone_* and
-// SkipjackTuna_backbone_41.18cm repeat another entry's body outline value for value, and the
-// *_backboneSkull_* entries are the same fish with a slightly different outline: no bodies of
-// their own (AtlanticMackerel_backboneSkull_26.94cm passes 50 sessions too).
+// Bodies here build within their floor in all 50 sessions (`BODYMODEL_PROPERTY_SESSIONS=50`),
+// or end in an input error at a file:line. The archerfish: 42 build, all within the floor
+// (worst 0.297 mm RMS, 1.422 mm Hausdorff), and 8 end in a section error: 7 of them a section
+// of the tail's blade (0.3-2 mm wide) folded by the points' own scatter, which the error tells
+// the user to leave out or trace again. AtlanticMackerel_19.52cm (a second, smaller mackerel):
+// at worst 0.089 % RMS and 0.459 % Hausdorff of its length. Of the 26 outlines,
+// AtlanticMackerel_backbone_* and SkipjackTuna_backbone_41.18cm repeat another entry's body
+// outline value for value, and the *_backboneSkull_* entries are the same fish with a slightly
+// different outline: no bodies of their own (AtlanticMackerel_backboneSkull_26.94cm passes 50
+// sessions too).
 INSTANTIATE_TEST_SUITE_P(Bodies, OperatorSessions,
-                         ::testing::Values("albifrons", "eel", "stout", "Sardine", "Cod", "AtlanticMackerel_26.94cm",
+                         ::testing::Values("albifrons", "eel", "stout", "archerfish", "Sardine", "Cod", "AtlanticMackerel_26.94cm",
                                            "AtlanticMackerel_19.52cm"),
                          testName);
 
 // Bodies that do not yet build within their floor in every session (disabled in the default
-// suite; the `property` label runs them). Figures at 50 sessions (BODYMODEL_PROPERTY_SESSIONS=50):
-// - the archerfish: 42 build and 8 end in a section error at its file:line; 36 of the 42 lie
-//   within the floor, 6 at 0.302-0.321 mm RMS (seeds 8, 18, 26, 32, 36, 40), over the 0.3 mm
-//   floor (worst Hausdorff 1.42 mm, within 1.5 mm). Behind a last section at 45-53 mm the sweep
-//   carries that section's width-to-height ratio (about 0.2) to the tail, which narrows to a
-//   blade 0.3 mm wide; seed 32 (8 sections) misses at the head (7-20 mm) as well.
-// - the deep or wide-tailed outline bodies, with 8-13 sections: StripedBass_205 34 of 50 within
-//   (worst 0.145 % RMS, 0.644 % Hausdorff of the length), SkipjackTuna_41.18cm 41 (0.255 %,
-//   1.447 %), LargemouthBass_620 31 (0.165 %, 0.687 %), over the 0.1 % and 0.5 % floors. They
-//   miss behind a last section at 93 % of the length (the ratio keeps falling there), between
-//   sparse sections (the tuna where its caudal keels widen while its height drops, at 85-93 %)
-//   and ahead of the first one.
-// Other outlines that miss at 10 sessions: LargemouthBass_627, StripedBass_628, WhiteCatfish_185,
-// Sandfish_175_Male (at the snout); the _Lateral and _Broadside entries (width and height
-// swapped: wider than tall) are no fish shape and miss too.
+// suite; the `property` label runs them). Figures at 50 sessions (BODYMODEL_PROPERTY_SESSIONS=50),
+// with the tail's width following the last sections (docs/sweep.md), as within / built, worst
+// RMS and Hausdorff in % of the length:
+// - WhiteCatfish_185 46/50 (0.126 %, 0.528 %), StripedBass_205 41/50 (0.137 %, 0.643 %),
+//   LargemouthBass_620 43/50 (0.156 %, 0.674 %); not instantiated here, LargemouthBass_627 44/50
+//   (0.164 %, 0.718 %), StripedBass_628 45/50 (0.123 %, 0.547 %), Sandfish_175_Male 38/50
+//   (0.178 %, 0.865 %); SkipjackTuna_41.18cm 41/50 (0.255 %, 1.447 %) before the rule.
+// - Every miss but the sandfish's is a session of 8-11 sections over the whole body, between two
+//   sections where the width-to-height ratio changes fast: the basses' caudal peduncle (at 85-92 %
+//   of the length the ratio falls from 0.6 to 0.4 between sections 30 mm apart, and the blend,
+//   without overshoot, runs under it), the catfish's flat head (6-7 %). The sandfish misses at
+//   its snout (1-5 %) with any number of sections, the tuna where its caudal keels widen while
+//   its height drops (85-93 %).
+// The _Lateral and _Broadside entries (width and height swapped: wider than tall) are no fish
+// shape and miss too.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYetWithinTheFloor, OperatorSessions,
-                         ::testing::Values("archerfish", "StripedBass_205", "SkipjackTuna_41.18cm", "LargemouthBass_620"), testName);
+                         ::testing::Values("WhiteCatfish_185", "StripedBass_205", "SkipjackTuna_41.18cm", "LargemouthBass_620"), testName);
 
 }  // namespace

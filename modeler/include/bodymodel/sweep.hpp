@@ -28,6 +28,8 @@ namespace bodymodel {
 struct SweepOptions {
   double toleranceMm = 0.05;     // the surface reproduces rails and sections within this
   bool maintainHeight = false;   // scale sections by the rail spacing in height only (width kept, mm)
+  bool tailWidthTrend = true;    // behind the last section the width follows the last sections'
+                                 // narrowing (docs/sweep.md); false: that section's shape is carried
   int controlPointsAround = 0;   // u control points; 0 = automatic (refined to the tolerance)
   int controlPointsAlong = 0;    // v control points; 0 = automatic (refined to the tolerance)
   int samplesAround = 256;       // swept samples per ring (even)
