@@ -50,11 +50,9 @@ void checkContactOrder(const CurveSet& set, const std::vector<double>& aD, const
 
 constexpr double kThinSectionMm = 2.0;  // a section narrower than this is "thin" in the fold's hint
 
-// The blend stays free of folds only if every section is star-shaped around the midpoint of
-// its rail contacts: the angle around it must grow with u.
 // `widthMm`: the section's width across its rail frame, for the hint: a thin section (a tail's
 // blade) is folded by the stylus's own scatter, which the user cannot fix point by point.
-void checkStarShaped(const FairedCurve& s, const std::vector<Point3>& local, double widthMm) {
+void checkStarShaped(const FairedCurve& s, const std::vector<Point3>& local, double widthMm, double mmY, double mmZ) {
   const int samples = static_cast<int>(local.size());
   double previous = 0.0;
   for (int j = 1; j <= samples; ++j) {
@@ -62,13 +60,17 @@ void checkStarShaped(const FairedCurve& s, const std::vector<Point3>& local, dou
     double angle = std::atan2(q.y(), q.z());
     if (angle < 0) angle += 2 * M_PI;
     if (j == samples) angle = 2 * M_PI;
-    if (angle <= previous - 1e-9)
-      throwGeometryError(fmt::format("section '{}' folds back on itself seen from the midpoint of its rail contacts (near u = {:.2f}); "
-                                     "the swept surface would self-intersect. It is {:.2f} mm wide{}", s.name, double(j) / samples,
-                                     widthMm, widthMm < kThinSectionMm ? ": so thin a section is folded by the stylus's own scatter; "
-                                     "leave it out of the session (the sweep carries its neighbour's shape) or trace it again "
-                                     "with the stylus held in the section's plane" : ": trace it again so that it runs once around "
-                                     "its rail contacts' midpoint, or leave it out"), s.source);
+    if (angle <= previous - 1e-9) {
+      // How far back, in mm: the sample's distance across the ray it fell behind.
+      const double y = q.y() * mmY, z = q.z() * mmZ, back = std::atan2(y, z) - std::atan2(std::sin(previous) * mmY, std::cos(previous) * mmZ);
+      const double stepMm = std::hypot(y, z) * std::abs(std::sin(back));
+      throwGeometryError(fmt::format("section '{}' folds back on itself seen from the midpoint of its rail contacts (near u = {:.2f}, "
+                                     "by {:.3f} mm); the swept surface would self-intersect. It is {:.2f} mm wide{}", s.name,
+                                     double(j) / samples, stepMm, widthMm, widthMm < kThinSectionMm ? ": so thin a section is "
+                                     "folded by the stylus's own scatter; leave it out of the session (the sweep carries its "
+                                     "neighbour's shape) or trace it again with the stylus held in the section's plane" : ": trace "
+                                     "it again so that it runs once around its rail contacts' midpoint, or leave it out"), s.source);
+    }
     previous = std::max(previous, angle);
   }
 }
@@ -129,6 +131,26 @@ TensorFit fitTensor(const SweptGrid& g, int nu, const std::vector<double>& vBrea
 }
 
 }  // namespace
+
+void straightenMicroFolds(std::vector<Point3>& local, double mmY, double mmZ, double microFoldMm) {
+  const int samples = static_cast<int>(local.size());
+  double previous = 0.0;
+  for (int j = 1; j < samples; ++j) {
+    Point3& q = local[j];
+    const double y = q.y() * mmY, z = q.z() * mmZ, r = std::hypot(y, z);
+    double angle = std::atan2(y, z);
+    if (angle < 0) angle += 2 * M_PI;
+    if (angle < previous && r * std::sin(previous - angle) <= microFoldMm) {
+      q.y() = r * std::sin(previous) / mmY;
+      q.z() = r * std::cos(previous) / mmZ;
+      angle = previous;
+    }
+    previous = std::max(previous, angle);
+  }
+}
+
+// The blend stays free of folds only if every section is star-shaped around the midpoint of
+// its rail contacts: the angle around it must grow with u.
 
 CurvePathLength::CurvePathLength(const Geom_BSplineCurve& curve, double t0, double span, int samples)
     : t0_(t0), span_(span),
@@ -219,7 +241,7 @@ double sectionWidthMm(const SectionShape& shape, double heightMm, bool maintainH
 }  // namespace
 
 SectionShape sampleSection(const FairedCurve& s, const Frame& f, const Point3& dorsalPoint, const Point3& ventralPoint,
-                           int samples, bool maintainHeight) {
+                           int samples, bool maintainHeight, double microFoldMm) {
   const Geom_BSplineCurve& c = *s.curve;
   const double sD = s.dorsal.sectionParameter, sV = s.ventral.sectionParameter;
   const double forward = wrapPeriodic(sV - sD);
@@ -250,7 +272,9 @@ SectionShape sampleSection(const FairedCurve& s, const Frame& f, const Point3& d
     if (maintainHeight) shape.local.push_back({r.dot(f.ex), r.dot(f.ey), r.dot(f.ez) / f.height});
     else shape.local.push_back(Point3(r.dot(f.ex), r.dot(f.ey), r.dot(f.ez)) / f.height);
   }
-  checkStarShaped(s, shape.local, sectionWidthMm(shape, f.height, maintainHeight));
+  const double mmY = maintainHeight ? 1.0 : f.height, mmZ = f.height;
+  straightenMicroFolds(shape.local, mmY, mmZ, microFoldMm);
+  checkStarShaped(s, shape.local, sectionWidthMm(shape, f.height, maintainHeight), mmY, mmZ);
   return shape;
 }
 
@@ -260,7 +284,7 @@ CompatibleSections sampleCompatibleSections(const CurveSet& set, const RailPair&
   for (std::size_t k = 0; k < set.sections.size(); ++k) {
     const Frame f = frameAt(rails, stations[k]);
     out.shapes.push_back(sampleSection(set.sections[k], f, rails.dorsal(stations[k]), rails.ventral(stations[k]), o.samplesAround,
-                                       o.maintainHeight));
+                                       o.maintainHeight, o.toleranceMm));
     out.heights.push_back(f.height);
   }
   return out;

@@ -82,9 +82,20 @@ struct SectionShape {
 // One section: `samples` (even) points, u = 0 at its dorsal contact and u = 1/2 at its ventral
 // one, toward +y, equal arc length within each half; snapped onto the rail points at its
 // station; normalized by the rail spacing (all axes, or with maintainHeight the height only).
-// Throws when the seam cannot be placed or the section is not star-shaped around the centre.
+// Samples that step back around the centre by at most microFoldMm (a sharp keel beside its rail
+// contact) are moved onto the ray they fell behind. Throws when the seam cannot be placed or the
+// section is not star-shaped around the centre.
 SectionShape sampleSection(const FairedCurve& s, const Frame& f, const Point3& dorsalPoint, const Point3& ventralPoint,
-                           int samples, bool maintainHeight);
+                           int samples, bool maintainHeight, double microFoldMm = 0.0);
+
+// At a sharp keel the rail contact sits a few µm beside the section's turn, and the samples just
+// past it step back around the centre by as much (archerfish sessions: 2-41 µm at ventral keels
+// 1-13 mm wide and up to 29 mm tall, the fairing's wiggle within the points' 0.2 mm scatter). A
+// step back of at most `microFoldMm` (the surface's tolerance: no finer than the surface
+// reproduces) is moved onto the ray it fell behind, keeping its
+// distance from the centre (the body-frame samples are left as they are: they differ by at most
+// that); a larger one is a fold (checkStarShaped). `mmY`, `mmZ`: mm per local unit across and up.
+void straightenMicroFolds(std::vector<Point3>& local, double mmY, double mmZ, double microFoldMm);
 
 // Step 2: every section at its station.
 struct CompatibleSections {

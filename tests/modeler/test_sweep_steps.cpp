@@ -4,6 +4,9 @@
 // reproduces every section at its station, and the fit honours the grid and the counts asked.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "../../modeler/src/sweep_steps.hpp"
 #include "bodymodel/curve_model.hpp"
 #include "modeler/synthetic_session.hpp"
@@ -146,6 +149,45 @@ TEST(SweepSteps, BehindTheLastSectionTheWidthFollowsTheLastSectionsRatioAndNever
     const Frame f = frameAt(rails, w);
     EXPECT_NEAR(spindleTail.factor(f.centre, f.height), 1.0, 0.02) << w;
   }
+}
+
+
+// A ring of 20 mm radius (local units of 20 mm: the rail spacing 40 mm), its samples past the
+// ventral point (u = 1/2) stepped back around the centre by `backMm`.
+std::vector<Point3> ringSteppedBackAtTheKeel(double backMm) {
+  const int n = 64;
+  std::vector<Point3> ring;
+  for (int j = 0; j < n; ++j) {
+    const double a = 2 * M_PI * j / n;
+    ring.emplace_back(0.0, 0.5 * std::sin(a), 0.5 * std::cos(a));
+  }
+  for (int j = n / 2 + 1; j <= n / 2 + 3; ++j) {  // onto the right side again, by backMm
+    const double a = M_PI - backMm / 20.0 * (j - n / 2) / 3.0;
+    ring[j] = Point3(0.0, 0.5 * std::sin(a), 0.5 * std::cos(a));
+  }
+  return ring;
+}
+
+TEST(SweepSteps, AStepBackUnderTheToleranceAtAKeelIsStraightenedAndALargerOneIsLeft) {
+  const double mm = 40.0;  // mm per local unit
+  std::vector<Point3> small = ringSteppedBackAtTheKeel(0.04);
+  const std::vector<Point3> before = small;
+  straightenMicroFolds(small, mm, mm, 0.05);
+  double previous = 0.0, moved = 0.0;
+  for (std::size_t j = 1; j < small.size(); ++j) {
+    double a = std::atan2(small[j].y(), small[j].z());
+    if (a < 0) a += 2 * M_PI;
+    EXPECT_GE(a, previous - 1e-12) << "sample " << j << " still steps back";
+    previous = std::max(previous, a);
+    EXPECT_NEAR(small[j].norm(), before[j].norm(), 1e-12) << "its distance from the centre is kept";
+    moved = std::max(moved, mm * (small[j] - before[j]).norm());
+  }
+  EXPECT_GT(moved, 0.03);
+  EXPECT_LE(moved, 0.0401);
+  std::vector<Point3> large = ringSteppedBackAtTheKeel(0.2);
+  const std::vector<Point3> unchanged = large;
+  straightenMicroFolds(large, mm, mm, 0.05);
+  for (std::size_t j = 0; j < large.size(); ++j) EXPECT_EQ(large[j], unchanged[j]) << "a fold of 0.2 mm is left for the error";
 }
 
 }  // namespace

@@ -183,10 +183,10 @@ std::string testName(const ::testing::TestParamInfo<std::string>& info) {
 }
 
 // Bodies here build within their floor in all 50 sessions (`BODYMODEL_PROPERTY_SESSIONS=50`),
-// or end in an input error at a file:line. The archerfish: 42 build, all within the floor
-// (worst 0.297 mm RMS, 1.422 mm Hausdorff), and 8 end in a section error: 7 of them a section
-// of the tail's blade (0.3-2 mm wide) folded by the points' own scatter, which the error tells
-// the user to leave out or trace again. AtlanticMackerel_19.52cm (a second, smaller mackerel):
+// or end in an input error at a file:line. The archerfish: 48 build, all within the floor
+// (worst 0.297 mm RMS, 1.422 mm Hausdorff), and 2 end in a section error: a section 1.7 mm off
+// the ventral rail, and one whose fairing folds back by 0.08 mm at its ventral keel (steps back
+// up to the surface tolerance are straightened: docs/sweep.md). AtlanticMackerel_19.52cm (a second, smaller mackerel):
 // at worst 0.089 % RMS and 0.459 % Hausdorff of its length. Of the 26 outlines,
 // AtlanticMackerel_backbone_* and SkipjackTuna_backbone_41.18cm repeat another entry's body
 // outline value for value, and the *_backboneSkull_* entries are the same fish with a slightly
