@@ -13,22 +13,56 @@ std::vector<double> correctionStations(double L, double step) {
   return xs;
 }
 
+bool onBridge(const std::vector<Eigen::Vector2d>& outline, double x, double z, double maxLength) {
+  const std::size_t n = outline.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = outline[i];
+    const Eigen::Vector2d& b = outline[(i + 1) % n];
+    if ((a.x() - x) * (b.x() - x) > 0.0 || a.x() == b.x() || (b - a).norm() <= maxLength) continue;
+    if (std::abs(a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x()) - z) < 1e-9) return true;
+  }
+  return false;
+}
+
+void interpolateFlagged(std::vector<double>& values, const std::vector<bool>& flagged) {
+  const std::size_t n = values.size();
+  std::size_t previous = n;  // the last unflagged index seen (n: none yet)
+  for (std::size_t i = 0; i <= n; ++i) {
+    if (i < n && flagged[i]) continue;
+    const std::size_t from = previous == n ? 0 : previous + 1;
+    for (std::size_t k = from; k < i; ++k) {
+      if (previous == n && i == n) return;  // nothing measured
+      if (previous == n) values[k] = values[i];
+      else if (i == n) values[k] = values[previous];
+      else values[k] = values[previous] + (values[i] - values[previous]) * double(k - previous) / double(i - previous);
+    }
+    previous = i;
+  }
+}
+
 EdgeDifferences measureEdgeDifferences(const std::vector<Eigen::Vector2d>& model, const std::vector<Eigen::Vector2d>& photo,
                                        const std::vector<double>& stations, double first, double last, double step,
-                                       double tolerance) {
+                                       double tolerance, double maxBridgeMm) {
   std::vector<double> span;
   for (double x : stations)
     if (x >= first && x <= last) span.push_back(x);
   const LateralEdges seen = edgesAt(photo, span);
   const LateralEdges mine = edgesAt(model, seen.x);
   EdgeDifferences out;
+  std::vector<bool> upperBridged, lowerBridged;
   for (std::size_t k = 0, j = 0; k < seen.x.size(); ++k) {
     while (j < mine.x.size() && mine.x[j] < seen.x[k]) ++j;
     if (j == mine.x.size() || mine.x[j] != seen.x[k]) continue;
     out.stations.push_back(static_cast<std::size_t>(std::lround(seen.x[k] / step)));
     out.upper.push_back(seen.dorsalZ[k] - mine.dorsalZ[j]);
     out.lower.push_back(seen.ventralZ[k] - mine.ventralZ[j]);
+    upperBridged.push_back(onBridge(photo, seen.x[k], seen.dorsalZ[k], maxBridgeMm));
+    lowerBridged.push_back(onBridge(photo, seen.x[k], seen.ventralZ[k], maxBridgeMm));
   }
+  out.bridgedUpper = static_cast<int>(std::count(upperBridged.begin(), upperBridged.end(), true));
+  out.bridgedLower = static_cast<int>(std::count(lowerBridged.begin(), lowerBridged.end(), true));
+  interpolateFlagged(out.upper, upperBridged);
+  interpolateFlagged(out.lower, lowerBridged);
   // A gap in the measured stations (the outline misses them) would make the spline's steps
   // uneven: the smoothing runs over the measured values in order, which is what they are.
   out.smoothUpper = smoothWithin(out.upper, tolerance);

@@ -31,15 +31,28 @@ std::vector<double> correctionStations(double L, double step);
 
 // The photo's edges against the model's (photo − model; "upper" the larger coordinate of an
 // edgesAt pair, "lower" the smaller) at the stations within [first, last] that both outlines
-// reach, each smoothed within `tolerance` along the body (smoothWithin).
+// reach, each smoothed within `tolerance` along the body (smoothWithin). Where the photo's edge
+// is a bridge, a segment longer than `maxBridgeMm` (the silhouette leaves out the points where a
+// grid line lies on the edge and joins their neighbours: along a line that runs with the edge
+// the chord cuts a convex edge short), that edge is not measured: its difference is
+// interpolated between the measured stations either side (held at the ends).
 struct EdgeDifferences {
   std::vector<std::size_t> stations;  // indices into the stations given
-  std::vector<double> upper, lower;   // as measured
+  std::vector<double> upper, lower;   // as measured (bridged: interpolated)
   std::vector<double> smoothUpper, smoothLower;
+  int bridgedUpper = 0, bridgedLower = 0;  // stations whose edge is a bridge
 };
 EdgeDifferences measureEdgeDifferences(const std::vector<Eigen::Vector2d>& model, const std::vector<Eigen::Vector2d>& photo,
                                        const std::vector<double>& stations, double first, double last, double step,
-                                       double tolerance);
+                                       double tolerance, double maxBridgeMm);
+
+// Whether the closed outline's crossing of station x at height z lies on a segment longer than
+// maxLength (a bridge).
+bool onBridge(const std::vector<Eigen::Vector2d>& outline, double x, double z, double maxLength);
+
+// Values at the flagged entries replaced by the line between the nearest unflagged ones either
+// side (held past the first or last unflagged one; unchanged when none is unflagged).
+void interpolateFlagged(std::vector<double>& values, const std::vector<bool>& flagged);
 
 // The slope of the line fitted to values[i] at xs[i] for the measured i from `from` mm on, up to
 // i1 (0 with fewer than three): a bend continues along it past the measured span.

@@ -175,7 +175,8 @@ std::vector<std::size_t> measureDifferences(std::vector<CorrectionStation>& prof
                                             const std::vector<Eigen::Vector2d>& model, const std::vector<Eigen::Vector2d>& photoOutline,
                                             double L, const CorrectionOptions& o) {
   const detail::EdgeDifferences d = detail::measureEdgeDifferences(model, photoOutline, xs, o.endMarginFraction * L,
-                                                                   (1.0 - o.endMarginFraction) * L, o.stepMm, o.photoToleranceMm);
+                                                                   (1.0 - o.endMarginFraction) * L, o.stepMm, o.photoToleranceMm,
+                                                                   o.maxBridgeMm);
   if (d.stations.size() < 10) throwGeometryError("the photo's outline does not cover the model's body: no correction measured");
   for (std::size_t k = 0; k < d.stations.size(); ++k) {
     CorrectionStation& s = profile[d.stations[k]];

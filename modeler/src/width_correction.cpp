@@ -3,7 +3,6 @@
 #include <Geom_BSplineCurve.hxx>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "bodymodel/error.hpp"
 #include "correction_steps.hpp"
@@ -200,7 +199,8 @@ TopDifferences measureTop(WidthCorrection& out, const std::vector<double>& xs, c
                           const std::vector<Eigen::Vector2d>& photoOutline, double L, double measureToMm, const CorrectionOptions& o) {
   const detail::EdgeDifferences d =
       detail::measureEdgeDifferences(model, photoOutline, xs, o.endMarginFraction * L,
-                                     std::min((1.0 - o.endMarginFraction) * L, measureToMm), o.stepMm, o.photoToleranceMm);
+                                     std::min((1.0 - o.endMarginFraction) * L, measureToMm), o.stepMm, o.photoToleranceMm,
+                                     o.maxBridgeMm);
   if (d.stations.size() < 10) throwGeometryError("the top photo's outline does not cover the model's body: no correction measured");
   TopDifferences t;
   t.bend.assign(out.profile.size(), 0.0);

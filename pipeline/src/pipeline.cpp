@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <limits>
 #include <optional>
 
 #include "bodymodel/importers/digitizer.hpp"
@@ -169,6 +170,14 @@ void recordRegistration(Correction& c, CorrectionOptions& options, const std::st
   c.applied = recipe.photos.correct;
 }
 
+// The lateral photo's placement is held on the dorsal edge from the head to this fraction of the
+// length, the head and the front of the trunk: a cast's bend is smooth where it starts (no kink),
+// so the trunk's front departs from the head's line by a small share of the bend, and the
+// longer lever halves the pitch error the digitizer's noise on the short head gives
+// (docs/photo.md, "The placement's span"). The top photo keeps the head's span (a width change
+// starts in the head).
+constexpr double kLateralAnchorEndFraction = 0.40;
+
 // Registration against the photo's silhouette and the correction's measurement; `figure` gets
 // what the before/after figure needs.
 PhotoCorrection correctAgainstLateralPhoto(const LateralPhotoView& view, const std::string& name, const Recipe& recipe,
@@ -177,6 +186,7 @@ PhotoCorrection correctAgainstLateralPhoto(const LateralPhotoView& view, const s
   const photo::Silhouette& silhouette = view.silhouette;
   const double L = curves.bodyLengthMm;
   CorrectionOptions options;
+  options.anchorEndFraction = kLateralAnchorEndFraction;  // the registration's and the tolerance's
   photo::RegistrationOptions registrationOptions;
   registrationOptions.anchorStartFraction = options.anchorStartFraction;
   registrationOptions.anchorEndFraction = options.anchorEndFraction;
@@ -195,6 +205,7 @@ PhotoCorrection correctAgainstLateralPhoto(const LateralPhotoView& view, const s
   }
   PhotoCorrection c;
   recordRegistration(c, options, name, "photo", recipe, registration, calibration, L, warnings);
+  c.gridToBody = registration.gridToBody;
   c.correction = computeCorrection(curves, registration.outlineBody, options);
   for (const FairedCurve& s : curves.sections) c.table.push_back(c.correction.at(s.stationMm));
   figure = {curves, c, registration, profile, parallax};
@@ -241,6 +252,9 @@ DorsalPhotoCorrection correctAgainstDorsalPhoto(const std::filesystem::path& fil
   const photo::Silhouette silhouette = photo::findSilhouette(image, levelled, calibration);
   const double L = curves.bodyLengthMm;
   CorrectionOptions options;
+  // The top photo's bridged edges are measured: its sides run along the grid lines for long
+  // stretches, and not measuring them there lost the width change (docs/photo.md).
+  options.maxBridgeMm = std::numeric_limits<double>::infinity();
   photo::RegistrationOptions registrationOptions;
   registrationOptions.anchorStartFraction = options.anchorStartFraction;
   registrationOptions.anchorEndFraction = options.anchorEndFraction;

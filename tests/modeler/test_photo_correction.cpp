@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include <limits>
+
+#include "../../modeler/src/correction_steps.hpp"
 #include "bodymodel/photo_correction.hpp"
 
 using namespace bodymodel;
@@ -45,4 +48,50 @@ TEST(PhotoCorrectionGeometry, TheMapMovesTheEdgesAndTheMidlineAsStated) {
   const Point3 p = c.apply({4.5, 2.0, 0.0});
   EXPECT_EQ(p.x(), 4.5);
   EXPECT_EQ(p.y(), 2.0);
+}
+
+TEST(PhotoCorrectionGeometry, FlaggedValuesAreInterpolatedBetweenTheirNeighboursAndHeldAtTheEnds) {
+  std::vector<double> v = {9.0, 1.0, 7.0, 7.0, 4.0, 8.0};
+  detail::interpolateFlagged(v, {true, false, true, true, false, true});
+  const std::vector<double> expected = {1.0, 1.0, 2.0, 3.0, 4.0, 4.0};
+  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_DOUBLE_EQ(v[i], expected[i]) << i;
+  std::vector<double> none = {5.0, 6.0};
+  detail::interpolateFlagged(none, {true, true});  // nothing measured: left as it is
+  EXPECT_DOUBLE_EQ(none[0], 5.0);
+  EXPECT_DOUBLE_EQ(none[1], 6.0);
+}
+
+// The silhouette leaves out the points where a grid line runs along the edge and joins their
+// neighbours: the chord cuts the convex belly short (here by up to 0.5 mm). That stretch of the
+// ventral edge is not measured; the dorsal edge above it is.
+TEST(PhotoCorrectionGeometry, AnEdgeBridgedOverLeftOutPointsIsNotMeasured) {
+  std::vector<Eigen::Vector2d> model, photo;
+  const int n = 400;
+  for (int i = 0; i <= n; ++i) {  // an ellipse 100 mm long, 20 mm high: dorsal snout → tail,
+    const double t = M_PI * i / n;  // then ventral tail → snout
+    model.emplace_back(50.0 - 50.0 * std::cos(t), 10.0 * std::sin(t));
+  }
+  for (int i = 1; i < n; ++i) {
+    const double t = M_PI * i / n;
+    model.emplace_back(50.0 + 50.0 * std::cos(t), -10.0 * std::sin(t));
+  }
+  for (const auto& p : model)
+    if (p.y() > 0.0 || std::abs(p.x() - 50.0) > 16.0) photo.push_back(p);  // the belly over x 34–66 left out
+  std::vector<double> stations;
+  for (int x = 0; x <= 100; ++x) stations.push_back(x);
+  const auto measured = [&](double maxBridgeMm) {
+    return detail::measureEdgeDifferences(model, photo, stations, 5.0, 95.0, 1.0, 1e-6, maxBridgeMm);
+  };
+  const detail::EdgeDifferences bridged = measured(2.0), chord = measured(std::numeric_limits<double>::infinity());
+  double worstBridged = 0.0, worstChord = 0.0, worstDorsal = 0.0;
+  for (std::size_t k = 0; k < bridged.stations.size(); ++k) {
+    worstBridged = std::max(worstBridged, std::abs(bridged.lower[k]));
+    worstChord = std::max(worstChord, std::abs(chord.lower[k]));
+    worstDorsal = std::max(worstDorsal, std::abs(bridged.upper[k]));
+  }
+  EXPECT_GT(worstChord, 0.4);     // the chord, measured, is a false 0.5 mm belly
+  EXPECT_LT(worstBridged, 0.01);  // not measured: interpolated from its neighbours, ~0
+  EXPECT_LT(worstDorsal, 0.01);
+  EXPECT_GE(bridged.bridgedLower, 30);
+  EXPECT_EQ(bridged.bridgedUpper, 0);
 }

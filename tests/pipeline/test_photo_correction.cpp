@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +44,7 @@ fs::path scratch(const std::string& name) {
 struct WrittenCast {
   SimulatedCast cast;
   fs::path recipe;
+  Eigen::Matrix3d bodyToGrid = Eigen::Matrix3d::Identity();  // where the photo shows the fish (its truth)
 };
 
 // `cameraHeightMm` > 0: the photo is taken from that height (with its parallax), and the recipe
@@ -56,6 +58,7 @@ WrittenCast writeCast(const SimulateOptions& o, const fs::path& dir, bool correc
   photoOptions.cameraHeightMm = cameraHeightMm;
   fitGridToBody(photoOptions, w.cast.body);
   LateralPhoto photo = renderLateralPhoto(ParametricBody(w.cast.body), photoOptions);
+  w.bodyToGrid = photo.bodyToGrid;
   if (mirrorPhoto)  // the other side of the fish: the image flipped left to right
     for (int r = 0; r < photo.height; ++r)
       std::reverse(photo.samples.begin() + static_cast<std::ptrdiff_t>(r) * photo.width * photo.channels,
@@ -75,11 +78,22 @@ test_support::Fidelity againstTruth(const WrittenCast& w, const BodyModel& model
   return test_support::fidelity(truth, model.print.mesh.mesh);
 }
 
+// The registration's pitch against the truth, radians (+: the photo turned tail up in the model's
+// frame): the turn of the truth's x axis through the photo and the registration, less its turn
+// through the digitizer poses. A pitch error p shows as a false bend p·(x − head).
+double pitchErrorRad(const WrittenCast& w, const BodyModel& model) {
+  if (!model.correction) return 0.0;
+  const Eigen::Matrix3d throughPhoto = model.correction->gridToBody * w.bodyToGrid;
+  const Eigen::Matrix3d throughPoses = (model.curves.digitizerToBody * w.cast.bodyToDigitizer).linear();
+  return std::atan2(throughPhoto(1, 0), throughPhoto(0, 0)) - std::atan2(throughPoses(2, 0), throughPoses(0, 0));
+}
+
 struct CastFigures {
   test_support::Fidelity undistorted, uncorrected, corrected;
   double undistortedMoveMm = 0.0;  // the correction's largest move of the undistorted cast's surface
   double scale = 0.0;              // registration scale of the undistorted cast (photo mm per model mm)
   double distortedScale = 0.0;     // ... of the distorted one (its bend and distension pull it)
+  double pitchRad = 0.0, distortedPitchRad = 0.0;  // the registrations' pitch errors (printed, not asserted)
 };
 
 CastFigures measure(const CastCase& c) {
@@ -97,6 +111,7 @@ CastFigures measure(const CastCase& c) {
   f.undistortedMoveMm = test_support::fidelity(plainModel.print.mesh.mesh, plainCorrectedModel.print.mesh.mesh).hausdorffMm;
   EXPECT_TRUE(plainCorrectedModel.correction);
   f.scale = plainCorrectedModel.correction ? plainCorrectedModel.correction->registrationScale : 0.0;
+  f.pitchRad = pitchErrorRad(plainCorrected, plainCorrectedModel);
   // The distorted cast, without and with the correction.
   o.bendMm = c.bendMm;
   o.distension = c.distension;
@@ -107,11 +122,14 @@ CastFigures measure(const CastCase& c) {
   f.corrected = againstTruth(fixed, corrected);
   EXPECT_TRUE(corrected.correction && corrected.correction->applied);
   f.distortedScale = corrected.correction ? corrected.correction->registrationScale : 0.0;
+  f.distortedPitchRad = pitchErrorRad(fixed, corrected);
   std::printf("%-9s seed %2llu bend %+5.2f mm distension %4.1f %%: H/RMS undistorted %.3f/%.3f, uncorrected %.3f/%.3f, "
-              "corrected %.3f/%.3f mm; undistorted moved %.4f mm; scale %.5f (distorted %.5f)\n",
+              "corrected %.3f/%.3f mm; undistorted moved %.4f mm; scale %.5f (distorted %.5f); pitch error %+.4f rad "
+              "(distorted %+.4f)\n",
               c.species.c_str(), static_cast<unsigned long long>(c.seed), c.bendMm, 100.0 * c.distension,
               f.undistorted.hausdorffMm, f.undistorted.rmsMm, f.uncorrected.hausdorffMm, f.uncorrected.rmsMm,
-              f.corrected.hausdorffMm, f.corrected.rmsMm, f.undistortedMoveMm, f.scale, f.distortedScale);
+              f.corrected.hausdorffMm, f.corrected.rmsMm, f.undistortedMoveMm, f.scale, f.distortedScale,
+              f.pitchRad, f.distortedPitchRad);
   return f;
 }
 

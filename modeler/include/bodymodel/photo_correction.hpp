@@ -16,11 +16,12 @@
 // its source line. (A bent cast's sections are also turned with its axis; the correction does
 // not turn them back: the lateral photo shows the edges, not the sections' tilt.)
 //
-// Δd and Δv are measured every `stepMm` along the body, smoothed along x by a smoothing spline
-// (discrete, second differences: the cubic smoothing spline on a uniform grid) as smooth as it
+// Δd and Δv are measured every `stepMm` along the body (an edge the photo's outline bridges, a
+// segment longer than `maxBridgeMm`, is interpolated from its measured neighbours), smoothed
+// along x by a smoothing spline (discrete, second differences: the cubic smoothing spline on a uniform grid) as smooth as it
 // can be while it stays within the photo's uncertainty of every measurement, and gated: where a
 // smoothed difference is within the uncertainty of the comparison (the photo's, the digitized
-// curves' and the registration's placement, which is held on the head) none is applied, beyond twice it all of it, in between a smooth
+// curves' and the registration's placement, held on the head and, on the lateral photo, the trunk's front) none is applied, beyond twice it all of it, in between a smooth
 // share.
 #include <Eigen/Core>
 #include <optional>
@@ -53,9 +54,13 @@ struct CorrectionOptions {
   // The registration holds the photo's placement on the head (the model's dorsal edge from
   // anchorStart to anchorEnd): its tilt is known to within the digitized points' noise there,
   // an uncertainty that grows with the distance from the head and is added to the gate's.
-  double anchorStartFraction = 0.03, anchorEndFraction = 0.25;  // of the body length
+  double anchorStartFraction = 0.03, anchorEndFraction = 0.25;  // of the body length (the pipeline holds
+                                                                 // the lateral photo to 0.40: the trunk's front)
   double gaugeSigmas = 2.0;        // the placement's uncertainty counted at this many standard errors
   double stepMm = 1.0;             // spacing of the measured stations along the body
+  double maxBridgeMm = 2.0;        // a photo edge on a segment longer than this is not measured: the silhouette
+                                   // bridges the points it leaves out on a grid line (a chord this long on an edge
+                                   // of radius >= 50 mm is within 0.01 mm of it)
   double endMarginFraction = 0.03; // not measured within this fraction of the length of either tip (the
                                    // outline turns across x there): the snout end holds the first
                                    // measured value, the tail end continues the last 5 % linearly
@@ -111,6 +116,7 @@ struct PhotoCorrection {
   std::string photo;                 // the file
   double registrationScale = 1.0;    // photo mm per model mm
   double registrationRmsMm = 0.0;    // photo outline to the model's, after registration (trimmed)
+  Eigen::Matrix3d gridToBody = Eigen::Matrix3d::Identity();  // the registration: grid mm → body (x, z) mm (homogeneous)
   double mirroredRmsMm = 0.0;        // the same for the mirrored photo (larger: the photo is not mirrored)
   double photoLengthMm = 0.0;        // the fish's length on the photo
   double calibrationRmsMm = 0.0;     // the grid's residual
