@@ -200,9 +200,10 @@ TEST(Sweep, RebuildUsesExactlyTheAskedControlPoints) {
   EXPECT_EQ(body.controlPointsAlong, 30);
 }
 
-TEST(SweepBadInput, AFoldedSectionIsAClearErrorNamingIt) {
-  DigitizedSession s = makeSpindleSession();
-  // trace part of section 3's right side (x = 30) backwards: the loop doubles back on itself
+// Section 3 (curves[4]) with part of its right side (x = 30) traced backwards: the loop doubles
+// back on itself. The sweep's error must name its line, say it folds and give `hint`.
+namespace {
+void expectFoldedSectionError(DigitizedSession s, const std::string& hint) {
   auto& ring = s.curves[4].points;
   std::reverse(ring.begin() + 4, ring.begin() + 10);
   try {
@@ -213,8 +214,13 @@ TEST(SweepBadInput, AFoldedSectionIsAClearErrorNamingIt) {
     EXPECT_NE(what.find("synthetic.txt:" + std::to_string(s.curves[4].source.line)), std::string::npos) << what;
     EXPECT_NE(what.find("folds back on itself"), std::string::npos) << what;
     EXPECT_NE(what.find("would self-intersect"), std::string::npos) << what;
-    EXPECT_NE(what.find("trace it again so that it runs once around"), std::string::npos) << what;
+    EXPECT_NE(what.find(hint), std::string::npos) << what;
   }
+}
+}  // namespace
+
+TEST(SweepBadInput, AFoldedSectionIsAClearErrorNamingIt) {
+  expectFoldedSectionError(makeSpindleSession(), "trace it again so that it runs once around");
 }
 
 // A tail's blade, a section under 2 mm wide, folded: the hint says why, and what to do.
@@ -228,16 +234,7 @@ TEST(SweepBadInput, AThinFoldedSectionIsToldToBeLeftOutOrTracedAgain) {
     lo = std::min(lo, p.position.y()), hi = std::max(hi, p.position.y());
   }
   ASSERT_LT(hi - lo, 2.0);
-  std::reverse(ring.begin() + 4, ring.begin() + 10);
-  try {
-    sweepSurface(buildCurveSet(s));
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("synthetic.txt:" + std::to_string(s.curves[4].source.line)), std::string::npos) << what;
-    EXPECT_NE(what.find("folds back on itself"), std::string::npos) << what;
-    EXPECT_NE(what.find("mm wide: so thin a section is folded by the stylus's own scatter; leave it out"), std::string::npos) << what;
-  }
+  expectFoldedSectionError(s, "mm wide: so thin a section is folded by the stylus's own scatter; leave it out");
 }
 
 TEST(SweepBadInput, CrossingRailsAreAClearError) {
