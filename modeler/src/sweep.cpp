@@ -50,8 +50,10 @@ void checkContactOrder(const CurveSet& set, const std::vector<double>& aD, const
 
 constexpr double kThinSectionMm = 2.0;  // a section narrower than this is "thin" in the fold's hint
 
-// `widthMm`: the section's width across its rail frame, for the hint: a thin section (a tail's
-// blade) is folded by the stylus's own scatter, which the user cannot fix point by point.
+// The blend stays free of folds only if every section is star-shaped around the midpoint of
+// its rail contacts: the angle around it must grow with u. `widthMm`: the section's width
+// across its rail frame, for the hint: a thin section (a tail's blade) is folded by the
+// stylus's own scatter, which the user cannot fix point by point. `mmY`, `mmZ`: mm per local unit.
 void checkStarShaped(const FairedCurve& s, const std::vector<Point3>& local, double widthMm, double mmY, double mmZ) {
   const int samples = static_cast<int>(local.size());
   double previous = 0.0;
@@ -140,7 +142,8 @@ void straightenMicroFolds(std::vector<Point3>& local, double mmY, double mmZ, do
     const double y = q.y() * mmY, z = q.z() * mmZ, r = std::hypot(y, z);
     double angle = std::atan2(y, z);
     if (angle < 0) angle += 2 * M_PI;
-    if (angle < previous && r * std::sin(previous - angle) <= microFoldMm) {
+    const double behind = previous - angle;  // a small angle: a large one (a sample past the seam) is a fold
+    if (behind > 0.0 && behind < 0.5 * M_PI && r * std::sin(behind) <= microFoldMm) {
       q.y() = r * std::sin(previous) / mmY;
       q.z() = r * std::cos(previous) / mmZ;
       angle = previous;
@@ -148,9 +151,6 @@ void straightenMicroFolds(std::vector<Point3>& local, double mmY, double mmZ, do
     previous = std::max(previous, angle);
   }
 }
-
-// The blend stays free of folds only if every section is star-shaped around the midpoint of
-// its rail contacts: the angle around it must grow with u.
 
 CurvePathLength::CurvePathLength(const Geom_BSplineCurve& curve, double t0, double span, int samples)
     : t0_(t0), span_(span),

@@ -188,6 +188,13 @@ TEST(SweepSteps, AStepBackUnderTheToleranceAtAKeelIsStraightenedAndALargerOneIsL
   const std::vector<Point3> unchanged = large;
   straightenMicroFolds(large, mm, mm, 0.05);
   for (std::size_t j = 0; j < large.size(); ++j) EXPECT_EQ(large[j], unchanged[j]) << "a fold of 0.2 mm is left for the error";
+  // A sample just left of the seam (angle near 2π) puts every later one far behind: each is
+  // within 0.05 mm of that ray's line, but on its far side, and is left for the error too.
+  std::vector<Point3> seam = ringSteppedBackAtTheKeel(0.0);
+  seam[1] = Point3(0.0, -0.0001, 0.5);
+  const std::vector<Point3> asGiven = seam;
+  straightenMicroFolds(seam, mm, mm, 0.05);
+  for (std::size_t j = 0; j < seam.size(); ++j) EXPECT_EQ(seam[j], asGiven[j]) << "sample " << j;
 }
 
 }  // namespace
