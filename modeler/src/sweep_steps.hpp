@@ -86,7 +86,7 @@ struct SectionShape {
 // contact) are moved onto the ray they fell behind. Throws when the seam cannot be placed or the
 // section is not star-shaped around the centre.
 SectionShape sampleSection(const FairedCurve& s, const Frame& f, const Point3& dorsalPoint, const Point3& ventralPoint,
-                           int samples, bool maintainHeight, double microFoldMm = 0.0);
+                           int samples, bool maintainHeight, double microFoldMm);
 
 // At a sharp keel the rail contact sits a few µm beside the section's turn, and the samples just
 // past it step back around the centre by as much (archerfish sessions: 2-41 µm at ventral keels
@@ -133,7 +133,7 @@ struct TailWidth {
   double lastWidthMm = 0.0;             // the last section's width across its rail frame (e_y)
   double lastHeightMm = 0.0;            // its rail spacing
   double ratioSlope = 0.0;              // change of width/height per mm toward the tip (<= 0)
-  double minWidthMm = 0.0;
+  double minWidthMm = 0.0;              // the tail never narrower than this (2 × kMinHalfWidthTolerances × the tolerance)
   double smallestFactor = 1.0;          // the smallest factor so far (it never grows again)
   double closingHeightMm = 0.0;         // rail spacing and factor where the rails began to close
   double closingFactor = 1.0;
